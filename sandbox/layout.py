@@ -1,0 +1,141 @@
+"""Random static obstacle fields that a robot of the hull radius can always get through.
+
+A layout is drawn obstacle by obstacle (rejection sampling against the tank edge, the gap to the
+obstacles already placed and keep-out discs around starts and targets), then checked: on an
+occupancy grid whose free cells are those a hull-sized disc can stand on, every start must share
+a connected component with its target (a flood fill, ``scipy.ndimage.label``). Layouts that fail
+are redrawn, a bounded number of times.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from scipy import ndimage
+
+from sandbox.params import ConfigError
+from sandbox.shapes import Circle, Obstacle, Rect
+
+Bounds = tuple[float, float, float, float]  # xmin, ymin, xmax, ymax (m)
+Point = tuple[float, float]
+
+
+class LayoutError(ConfigError):
+    """No solvable layout could be drawn with the requested parameters."""
+
+
+@dataclasses.dataclass(frozen=True)
+class FieldSpec:
+    """How to draw a random field: counts and sizes in metres."""
+
+    count: int
+    size_range_m: tuple[float, float] = (0.08, 0.2)  # circle radius / rectangle half-side
+    rect_fraction: float = 0.3  # share of rectangles among the obstacles
+    min_gap_m: float = 0.05  # free space between two obstacles' bounding circles
+    wall_gap_m: float = 0.05  # free space between an obstacle and the tank wall
+    keepout_m: float = 0.45  # radius kept clear around every start and target
+    max_layouts: int = 50  # layouts drawn before giving up
+    cell_m: float = 0.02  # occupancy grid resolution for the solvability check
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.count, int) or isinstance(self.count, bool) or self.count < 0:
+            raise ConfigError(f"obstacles={self.count!r} must be a whole number >= 0")
+        lo, hi = self.size_range_m
+        if not 0 < lo <= hi:
+            raise ConfigError(f"obstacle size_range_m={self.size_range_m} must be 0 < min <= max")
+
+
+def free_space(
+    obstacles: Sequence[Obstacle], bounds: Bounds, radius: float, cell_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Boolean grid of cells where a disc of ``radius`` fits, and the cell centres' x and y."""
+    xmin, ymin, xmax, ymax = bounds
+    xs = np.arange(xmin + cell_m / 2, xmax, cell_m)
+    ys = np.arange(ymin + cell_m / 2, ymax, cell_m)
+    px, py = np.meshgrid(xs, ys, indexing="xy")
+    free = (px >= xmin + radius) & (px <= xmax - radius) & (py >= ymin + radius)
+    free &= py <= ymax - radius
+    for ob in obstacles:
+        free &= ob.distance(px, py) > radius
+    return free, xs, ys
+
+
+def is_solvable(
+    obstacles: Sequence[Obstacle],
+    bounds: Bounds,
+    radius: float,
+    pairs: Sequence[tuple[Point, Point]],
+    cell_m: float = 0.02,
+) -> bool:
+    """True when every (start, target) pair is joined by free space for a disc of ``radius``."""
+    free, xs, ys = free_space(obstacles, bounds, radius, cell_m)
+    labels, _ = ndimage.label(free)
+
+    def label_at(p: Point) -> int:
+        i = int(np.clip(np.searchsorted(ys, p[1]) - 1, 0, len(ys) - 1))
+        j = int(np.clip(np.searchsorted(xs, p[0]) - 1, 0, len(xs) - 1))
+        # The nearest cell centre may sit a hair inside an inflated obstacle: look around it.
+        window = labels[max(i - 1, 0) : i + 2, max(j - 1, 0) : j + 2]
+        found = window[window > 0]
+        return int(found[0]) if found.size else 0
+
+    for start, target in pairs:
+        a, b = label_at(start), label_at(target)
+        if a == 0 or a != b:
+            return False
+    return True
+
+
+def _draw(
+    spec: FieldSpec, bounds: Bounds, keepouts: Sequence[Point], rng: np.random.Generator
+) -> list[Obstacle] | None:
+    xmin, ymin, xmax, ymax = bounds
+    placed: list[Obstacle] = []
+    attempts = 0
+    while len(placed) < spec.count:
+        attempts += 1
+        if attempts > 200 * max(spec.count, 1):
+            return None
+        size = rng.uniform(*spec.size_range_m)
+        if rng.random() < spec.rect_fraction:
+            aspect = rng.uniform(0.5, 1.0)
+            ob: Obstacle = Rect(0.0, 0.0, size, size * aspect, rng.uniform(0, math.pi))
+        else:
+            ob = Circle(0.0, 0.0, size)
+        br = ob.bounding_radius
+        margin = br + spec.wall_gap_m
+        if xmax - xmin <= 2 * margin or ymax - ymin <= 2 * margin:
+            return None
+        x = rng.uniform(xmin + margin, xmax - margin)
+        y = rng.uniform(ymin + margin, ymax - margin)
+        if any(math.hypot(x - kx, y - ky) < spec.keepout_m + br for kx, ky in keepouts):
+            continue
+        if any(math.hypot(x - o.x, y - o.y) < br + o.bounding_radius + spec.min_gap_m
+               for o in placed):
+            continue
+        placed.append(dataclasses.replace(ob, x=x, y=y))
+    return placed
+
+
+def random_field(
+    spec: FieldSpec,
+    bounds: Bounds,
+    pairs: Sequence[tuple[Point, Point]],
+    rng: np.random.Generator,
+    hull_radius: float,
+) -> list[Obstacle]:
+    """A random solvable field for the (start, target) pairs, or a one-line ``LayoutError``."""
+    keepouts = [p for pair in pairs for p in pair]
+    for _ in range(spec.max_layouts):
+        field = _draw(spec, bounds, keepouts, rng)
+        if field is not None and is_solvable(field, bounds, hull_radius, pairs, spec.cell_m):
+            return field
+    w, h = bounds[2] - bounds[0], bounds[3] - bounds[1]
+    raise LayoutError(
+        f"no solvable layout of obstacles={spec.count} (size {spec.size_range_m} m, gap "
+        f"{spec.min_gap_m} m) in a {w:g} m x {h:g} m tank after {spec.max_layouts} tries; "
+        "use fewer or smaller obstacles or a larger tank"
+    )

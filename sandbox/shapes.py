@@ -1,0 +1,75 @@
+"""Static obstacle shapes: circles and rotated rectangles, with the geometry the world needs."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+
+@dataclasses.dataclass(frozen=True)
+class Circle:
+    """A round obstacle (a pillar, a rock) of radius ``r`` metres centred at (x, y)."""
+
+    x: float
+    y: float
+    r: float
+
+    @property
+    def bounding_radius(self) -> float:
+        return self.r
+
+    def distance(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """Distance from points to the surface (0 inside)."""
+        return np.maximum(np.hypot(px - self.x, py - self.y) - self.r, 0.0)
+
+    def segments(self) -> list[tuple[float, float, float, float]]:
+        return []
+
+
+@dataclasses.dataclass(frozen=True)
+class Rect:
+    """A box obstacle: centre (x, y), half sizes ``hw`` x ``hh`` metres, rotated by ``angle`` rad."""
+
+    x: float
+    y: float
+    hw: float
+    hh: float
+    angle: float = 0.0
+
+    @property
+    def bounding_radius(self) -> float:
+        return math.hypot(self.hw, self.hh)
+
+    def corners(self) -> list[tuple[float, float]]:
+        c, s = math.cos(self.angle), math.sin(self.angle)
+        local = [(-self.hw, -self.hh), (self.hw, -self.hh), (self.hw, self.hh), (-self.hw, self.hh)]
+        return [(self.x + c * u - s * v, self.y + s * u + c * v) for u, v in local]
+
+    def distance(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """Distance from points to the surface (0 inside)."""
+        c, s = math.cos(self.angle), math.sin(self.angle)
+        dx, dy = px - self.x, py - self.y
+        qx = np.abs(c * dx + s * dy) - self.hw
+        qy = np.abs(-s * dx + c * dy) - self.hh
+        return np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0))
+
+    def segments(self) -> list[tuple[float, float, float, float]]:
+        pts = self.corners()
+        return [(*pts[i], *pts[(i + 1) % 4]) for i in range(4)]
+
+
+Obstacle = Circle | Rect
+
+
+def make_obstacle(spec: dict) -> Obstacle:
+    """Build an obstacle from a config entry: ``{circle: [x, y, r]}`` or
+    ``{rect: [x, y, width, height]}`` / ``{rect: [x, y, width, height, angle_deg]}``."""
+    if "circle" in spec:
+        x, y, r = spec["circle"]
+        return Circle(float(x), float(y), float(r))
+    if "rect" in spec:
+        x, y, w, h, *rest = spec["rect"]
+        return Rect(float(x), float(y), w / 2, h / 2, math.radians(rest[0]) if rest else 0.0)
+    raise ValueError(f"obstacle {spec!r} must be {{circle: [x, y, r]}} or {{rect: [x, y, w, h]}}")

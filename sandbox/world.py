@@ -1,0 +1,233 @@
+"""The physical world: a pymunk space with a tank, SUR robots, static and moving obstacles.
+
+One call to ``World.step`` advances one control period (0.1 s, the sonar interval, by default)
+in ``substeps`` physics steps. In each sub-step every robot gets the force and torque that
+integrate its hydrodynamics exactly (``sandbox.hydro``), moving obstacles follow their scripts
+as kinematic bodies, and pymunk resolves the rigid contacts. After the period the sonar is
+sampled and every robot's clearance is measured with compiled kernels (``sandbox.raycast``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import pymunk
+
+from sandbox import raycast
+from sandbox.hydro import Hydrodynamics
+from sandbox.motion import Script
+from sandbox.params import RobotParams, SonarParams
+from sandbox.shapes import Circle, Obstacle, Rect
+from sandbox.sonar import Sonar
+
+ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
+KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
+
+
+@dataclasses.dataclass(frozen=True)
+class RobotSpec:
+    """Where a robot starts (m, rad) and where it must go (m)."""
+
+    start: tuple[float, float]
+    heading_rad: float
+    target: tuple[float, float]
+
+
+@dataclasses.dataclass
+class MoverSpec:
+    """A moving obstacle: a disc of ``radius_m`` (a SUR hull by default) following ``script``."""
+
+    start: tuple[float, float]
+    script: Script
+    radius_m: float = 0.155
+
+
+@dataclasses.dataclass
+class WorldSpec:
+    """Everything a scenario lays out; bounds are (xmin, ymin, xmax, ymax) in metres."""
+
+    bounds: tuple[float, float, float, float]
+    robots: Sequence[RobotSpec]
+    obstacles: Sequence[Obstacle] = ()
+    movers: Sequence[MoverSpec] = ()
+    current_m_s: tuple[float, float] = (0.0, 0.0)  # uniform water current, world frame
+
+
+@dataclasses.dataclass(frozen=True)
+class Contact:
+    """A touch that began: when, which robot, what it hit, and the normal closing speed."""
+
+    time_s: float
+    robot: int
+    other: str  # "wall" | "obstacle" | "mover" | "robot"
+    other_index: int
+    impact_speed_m_s: float
+
+
+class World:
+    """The tank and everything in it; advance it with ``step``."""
+
+    def __init__(
+        self,
+        spec: WorldSpec,
+        robot: RobotParams,
+        sonar: SonarParams,
+        seed: int | None = None,
+        control_period_s: float = 0.1,
+        substeps: int = 5,
+    ):
+        self.spec = spec
+        self.robot = robot
+        self.period = control_period_s
+        self.substeps = substeps
+        self.dt = control_period_s / substeps
+        self._ticks = 0  # sub-steps taken; time is derived from it so it never drifts
+        self.hydro = Hydrodynamics(robot, self.dt, spec.current_m_s)
+        self.space = pymunk.Space()
+        # A world in metres: 1 mm of allowed overlap instead of pymunk's 10 cm default.
+        self.space.collision_slop = 0.001
+        self.space.iterations = 20
+        self._labels: dict[pymunk.Shape, tuple[int, int]] = {}
+        self._segments = self._add_tank(spec.bounds)
+        self._segments += self._add_obstacles(spec.obstacles)
+        self.bodies = [self._add_robot(i, r) for i, r in enumerate(spec.robots)]
+        self.movers = [self._add_mover(j, m) for j, m in enumerate(spec.movers)]
+        self._scripts = [m.script for m in spec.movers]
+        self.segments = np.array(self._segments, dtype=float).reshape(-1, 4)
+        static = [(o.x, o.y, o.r, -1.0) for o in spec.obstacles if isinstance(o, Circle)]
+        self._n_static = len(static)
+        mover_rows = [(*m.start, m.radius_m, -1.0) for m in spec.movers]
+        robot_rows = [(*r.start, robot.radius_m, float(i)) for i, r in enumerate(spec.robots)]
+        self.circles = np.array(static + mover_rows + robot_rows, dtype=float).reshape(-1, 4)
+        self.contacts: list[Contact] = []
+        self.energy_j = np.zeros(len(self.bodies))
+        self.space.on_collision(ROBOT, None, begin=self._on_begin)
+        self.sonar = Sonar(sonar, robot.radius_m, np.random.default_rng(seed))
+        self._sync()
+
+    # -- construction ---------------------------------------------------------------------
+    def _add_tank(self, bounds) -> list[tuple[float, float, float, float]]:
+        xmin, ymin, xmax, ymax = bounds
+        corners = [(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)]
+        walls = [(*corners[i], *corners[(i + 1) % 4]) for i in range(4)]
+        for k, (ax, ay, bx, by) in enumerate(walls):
+            self._static(pymunk.Segment(self.space.static_body, (ax, ay), (bx, by), 0.0), WALL, k)
+        return walls
+
+    def _add_obstacles(self, obstacles) -> list[tuple[float, float, float, float]]:
+        segments = []
+        for k, ob in enumerate(obstacles):
+            if isinstance(ob, Circle):
+                shape = pymunk.Circle(self.space.static_body, ob.r, (ob.x, ob.y))
+            elif isinstance(ob, Rect):
+                shape = pymunk.Poly(self.space.static_body, ob.corners())
+                segments += ob.segments()
+            else:
+                raise TypeError(f"unknown obstacle {ob!r}")
+            self._static(shape, OBSTACLE, k)
+        return segments
+
+    def _static(self, shape: pymunk.Shape, kind: int, index: int) -> None:
+        shape.friction, shape.elasticity = self.robot.friction, self.robot.elasticity
+        shape.collision_type = kind
+        self._labels[shape] = (kind, index)
+        self.space.add(shape)
+
+    def _add_robot(self, index: int, spec: RobotSpec) -> pymunk.Body:
+        p = self.robot
+        body = pymunk.Body(p.surge_mass_kg, p.yaw_inertia_kgm2)
+        body.position = spec.start
+        body.angle = spec.heading_rad
+        shape = pymunk.Circle(body, p.radius_m)
+        shape.friction, shape.elasticity = p.friction, p.elasticity
+        shape.collision_type = ROBOT
+        self._labels[shape] = (ROBOT, index)
+        self.space.add(body, shape)
+        return body
+
+    def _add_mover(self, index: int, spec: MoverSpec) -> pymunk.Body:
+        body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        body.position = spec.start
+        shape = pymunk.Circle(body, spec.radius_m)
+        shape.friction, shape.elasticity = self.robot.friction, self.robot.elasticity
+        shape.collision_type = MOVER
+        self._labels[shape] = (MOVER, index)
+        self.space.add(body, shape)
+        return body
+
+    # -- contacts ---------------------------------------------------------------------------
+    def _on_begin(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data) -> None:
+        a, b = arbiter.shapes
+        (ka, ia), (kb, ib) = self._labels[a], self._labels[b]
+        n = arbiter.normal
+        closing = abs((a.body.velocity - b.body.velocity).dot(n))
+        t = self.time_s
+        if ka == ROBOT:
+            self.contacts.append(Contact(t, ia, KIND[kb], ib, closing))
+        if kb == ROBOT:
+            self.contacts.append(Contact(t, ib, KIND[ka], ia, closing))
+
+    # -- stepping ---------------------------------------------------------------------------
+    def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
+        """Advance one control period with each robot's jet command (saturated at its limits)."""
+        xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
+        surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
+        yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
+        for body, script in zip(self.movers, self._scripts, strict=True):
+            x, y = body.position
+            r = next(iter(body.shapes)).radius
+            body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
+        forcing, dt = self.hydro.forcing, self.dt
+        cx, cy = self.spec.current_m_s
+        for _ in range(self.substeps):
+            for i, body in enumerate(self.bodies):
+                vx, vy = body.velocity
+                angle, r = body.angle, body.angular_velocity
+                fx, fy, torque = forcing(vx, vy, angle, r, surge[i], yaw[i])
+                body.force = (fx, fy)
+                body.torque = torque
+                u_water = (vx - cx) * math.cos(angle) + (vy - cy) * math.sin(angle)
+                self.energy_j[i] += (abs(surge[i] * u_water) + abs(yaw[i] * r)) * dt
+            self._ticks += 1
+            self.space.step(dt)
+        self._sync()
+
+    def _sync(self) -> None:
+        """Refresh the pose arrays, the sonar and the clearances after a change of state."""
+        n = len(self.bodies)
+        self.poses = np.array([(*b.position, b.angle) for b in self.bodies]).reshape(n, 3)
+        m0 = self._n_static
+        for j, body in enumerate(self.movers):
+            self.circles[m0 + j, :2] = body.position
+        self.circles[m0 + len(self.movers) :, :2] = self.poses[:, :2]
+        self.sonar.update(self.time_s, self.poses, self.circles, self.segments)
+        self.clearance = raycast.clearance(self.poses[:, :2], self.robot.radius_m, self.circles,
+                                           self.segments)
+
+    # -- views ------------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        """Simulated time since the start (s)."""
+        return self._ticks * self.dt
+
+    @property
+    def readings(self) -> np.ndarray:
+        """Held sonar readings, (n_robots, 4) metres, beams L1, L2, R1, R2."""
+        return self.sonar.readings
+
+    def velocities(self) -> np.ndarray:
+        """World-frame velocities (vx, vy, r) of every robot, (n_robots, 3)."""
+        return np.array([(*b.velocity, b.angular_velocity) for b in self.bodies]).reshape(-1, 3)
+
+    def body_velocities(self) -> np.ndarray:
+        """Body-frame velocities over ground (u surge, v sway, r yaw rate), (n_robots, 3)."""
+        w = self.velocities()
+        c, s = np.cos(self.poses[:, 2]), np.sin(self.poses[:, 2])
+        return np.stack([c * w[:, 0] + s * w[:, 1], -s * w[:, 0] + c * w[:, 1], w[:, 2]], axis=1)
+
+    def mover_states(self) -> np.ndarray:
+        """Moving obstacles' (x, y, vx, vy), (n_movers, 4)."""
+        return np.array([(*b.position, *b.velocity) for b in self.movers]).reshape(-1, 4)
