@@ -113,8 +113,9 @@ def _draw(
         y = rng.uniform(ymin + margin, ymax - margin)
         if any(math.hypot(x - kx, y - ky) < spec.keepout_m + br for kx, ky in keepouts):
             continue
-        if any(math.hypot(x - o.x, y - o.y) < br + o.bounding_radius + spec.min_gap_m
-               for o in placed):
+        if any(
+            math.hypot(x - o.x, y - o.y) < br + o.bounding_radius + spec.min_gap_m for o in placed
+        ):
             continue
         placed.append(dataclasses.replace(ob, x=x, y=y))
     return placed

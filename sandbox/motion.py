@@ -32,8 +32,9 @@ class Line:
         self._vx = self.speed_m_s * math.cos(self.heading_rad)
         self._vy = self.speed_m_s * math.sin(self.heading_rad)
 
-    def velocity(self, t: float, x: float, y: float, radius: float, bounds: Bounds,
-                 period_s: float) -> tuple[float, float]:
+    def velocity(
+        self, t: float, x: float, y: float, radius: float, bounds: Bounds, period_s: float
+    ) -> tuple[float, float]:
         if t < self.delay_s:
             return 0.0, 0.0
         xmin, ymin, xmax, ymax = bounds
@@ -62,8 +63,9 @@ class Waypoints:
             raise ConfigError(f"waypoints={list(self.points)} needs at least two points")
         self._next = 1
 
-    def velocity(self, t: float, x: float, y: float, radius: float, bounds: Bounds,
-                 period_s: float) -> tuple[float, float]:
+    def velocity(
+        self, t: float, x: float, y: float, radius: float, bounds: Bounds, period_s: float
+    ) -> tuple[float, float]:
         if t < self.delay_s or self.speed_m_s == 0:
             return 0.0, 0.0
         gx, gy = self.points[self._next]

@@ -26,8 +26,11 @@ def load_yaml(group: str, name: str) -> dict[str, Any]:
     """Return ``conf/<group>/<name>.yaml`` as a dict, resolving a simple in-group defaults list."""
     path = resources.files("conf") / group / f"{name}.yaml"
     if not path.is_file():
-        choices = sorted(p.name[:-5] for p in (resources.files("conf") / group).iterdir()
-                         if p.name.endswith(".yaml"))
+        choices = sorted(
+            p.name[:-5]
+            for p in (resources.files("conf") / group).iterdir()
+            if p.name.endswith(".yaml")
+        )
         raise ConfigError(f"{group}={name!r} is unknown; choose one of {choices}")
     node = OmegaConf.to_container(OmegaConf.create(path.read_text()), resolve=True)
     merged: dict[str, Any] = {}
@@ -67,8 +70,15 @@ class RobotParams:
     elasticity: float
 
     def __post_init__(self) -> None:
-        for name in ("radius_m", "mass_kg", "inertia_kgm2", "linear_damping_ns_per_m",
-                     "yaw_damping_nms", "jet_thrust_n", "yaw_arm_m"):
+        for name in (
+            "radius_m",
+            "mass_kg",
+            "inertia_kgm2",
+            "linear_damping_ns_per_m",
+            "yaw_damping_nms",
+            "jet_thrust_n",
+            "yaw_arm_m",
+        ):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"robot.{name}={getattr(self, name)} must be > 0")
 
@@ -95,8 +105,9 @@ class RobotParams:
     @property
     def top_speed_m_s(self) -> float:
         """Steady surge speed at full thrust: root of X_max = D u + D_q u^2."""
-        return _steady(self.max_surge_n, self.linear_damping_ns_per_m,
-                       self.quadratic_damping_ns2_per_m2)
+        return _steady(
+            self.max_surge_n, self.linear_damping_ns_per_m, self.quadratic_damping_ns2_per_m2
+        )
 
     @property
     def top_yaw_rate_rad_s(self) -> float:
@@ -127,8 +138,10 @@ class SonarParams:
     def __post_init__(self) -> None:
         object.__setattr__(self, "mount_deg", tuple(float(a) for a in self.mount_deg))
         if not 0 <= self.min_range_m < self.max_range_m:
-            raise ConfigError(f"sonar.min_range_m={self.min_range_m} must be in "
-                              f"[0, max_range_m={self.max_range_m})")
+            raise ConfigError(
+                f"sonar.min_range_m={self.min_range_m} must be in "
+                f"[0, max_range_m={self.max_range_m})"
+            )
         if self.rays < 1:
             raise ConfigError(f"sonar.rays={self.rays} must be >= 1")
         if not 0 <= self.aperture_deg < 180:
@@ -140,8 +153,9 @@ class SonarParams:
         if self.period_s <= 0:
             raise ConfigError(f"sonar.period_s={self.period_s} must be > 0")
         if self.max_incidence_deg is not None and not 0 < self.max_incidence_deg <= 90:
-            raise ConfigError(f"sonar.max_incidence_deg={self.max_incidence_deg} must be in "
-                              "(0, 90] or null")
+            raise ConfigError(
+                f"sonar.max_incidence_deg={self.max_incidence_deg} must be in (0, 90] or null"
+            )
 
 
 def robot_params(name: str = "sur", **overrides: Any) -> RobotParams:

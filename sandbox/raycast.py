@@ -69,8 +69,17 @@ def cast(origins, directions, owners, circles, segments, max_range, cos_min):
     """First-hit distance of each ray (rows of ``origins``/``directions``), capped at max_range."""
     out = np.empty(origins.shape[0])
     for k in range(origins.shape[0]):
-        out[k] = _first_hit(origins[k, 0], origins[k, 1], directions[k, 0], directions[k, 1],
-                            owners[k], circles, segments, max_range, cos_min)
+        out[k] = _first_hit(
+            origins[k, 0],
+            origins[k, 1],
+            directions[k, 0],
+            directions[k, 1],
+            owners[k],
+            circles,
+            segments,
+            max_range,
+            cos_min,
+        )
     return out
 
 
@@ -89,8 +98,17 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
             ox, oy = x + hull_radius * math.cos(a), y + hull_radius * math.sin(a)
             best = max_range
             for o in offsets:
-                d = _first_hit(ox, oy, math.cos(a + o), math.sin(a + o), i, circles, segments,
-                               max_range, cos_min)
+                d = _first_hit(
+                    ox,
+                    oy,
+                    math.cos(a + o),
+                    math.sin(a + o),
+                    i,
+                    circles,
+                    segments,
+                    max_range,
+                    cos_min,
+                )
                 best = min(best, d)
             out[i, j] = best
     return out

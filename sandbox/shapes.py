@@ -30,7 +30,7 @@ class Circle:
 
 @dataclasses.dataclass(frozen=True)
 class Rect:
-    """A box obstacle: centre (x, y), half sizes ``hw`` x ``hh`` metres, rotated by ``angle`` rad."""
+    """A box: centre (x, y), half sizes ``hw`` x ``hh`` (m), rotated by ``angle`` (rad)."""
 
     x: float
     y: float

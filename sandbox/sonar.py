@@ -35,14 +35,24 @@ class Sonar:
         self.readings = np.empty((0, len(self.mounts)))
         self._next_sample_s = 0.0
 
-    def true_ranges(self, poses: np.ndarray, circles: np.ndarray, segments: np.ndarray
-                    ) -> np.ndarray:
+    def true_ranges(
+        self, poses: np.ndarray, circles: np.ndarray, segments: np.ndarray
+    ) -> np.ndarray:
         """Noise-free first-echo ranges, (n_robots, n_beams), in metres."""
-        return raycast.sense(poses, self.mounts, self.offsets, self.hull_radius, circles,
-                             segments, self.params.max_range_m, self.cos_min)
+        return raycast.sense(
+            poses,
+            self.mounts,
+            self.offsets,
+            self.hull_radius,
+            circles,
+            segments,
+            self.params.max_range_m,
+            self.cos_min,
+        )
 
-    def update(self, t_s: float, poses: np.ndarray, circles: np.ndarray, segments: np.ndarray
-               ) -> np.ndarray:
+    def update(
+        self, t_s: float, poses: np.ndarray, circles: np.ndarray, segments: np.ndarray
+    ) -> np.ndarray:
         """Take a new sample if one is due at time ``t_s``; return the held readings."""
         if t_s + 1e-9 >= self._next_sample_s or self.readings.shape[0] != poses.shape[0]:
             self.readings = self._corrupt(self.true_ranges(poses, circles, segments))

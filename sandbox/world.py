@@ -160,15 +160,12 @@ class World:
 
     # -- contacts ---------------------------------------------------------------------------
     def _on_begin(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data) -> None:
+        # pymunk calls this wildcard handler once per robot shape in the pair, with that robot
+        # first: a robot-robot touch therefore yields one record for each of the two robots.
         a, b = arbiter.shapes
-        (ka, ia), (kb, ib) = self._labels[a], self._labels[b]
-        n = arbiter.normal
-        closing = abs((a.body.velocity - b.body.velocity).dot(n))
-        t = self.time_s
-        if ka == ROBOT:
-            self.contacts.append(Contact(t, ia, KIND[kb], ib, closing))
-        if kb == ROBOT:
-            self.contacts.append(Contact(t, ib, KIND[ka], ia, closing))
+        (_, robot), (kind, other) = self._labels[a], self._labels[b]
+        closing = abs((a.body.velocity - b.body.velocity).dot(arbiter.normal))
+        self.contacts.append(Contact(self.time_s, robot, KIND[kind], other, closing))
 
     # -- stepping ---------------------------------------------------------------------------
     def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
@@ -204,8 +201,9 @@ class World:
             self.circles[m0 + j, :2] = body.position
         self.circles[m0 + len(self.movers) :, :2] = self.poses[:, :2]
         self.sonar.update(self.time_s, self.poses, self.circles, self.segments)
-        self.clearance = raycast.clearance(self.poses[:, :2], self.robot.radius_m, self.circles,
-                                           self.segments)
+        self.clearance = raycast.clearance(
+            self.poses[:, :2], self.robot.radius_m, self.circles, self.segments
+        )
 
     # -- views ------------------------------------------------------------------------------
     @property

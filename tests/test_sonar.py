@@ -1,0 +1,161 @@
+"""Sonar readings against ray geometry computed by hand, and the caster against pymunk's own."""
+
+import math
+
+import numpy as np
+import pymunk
+import pytest
+
+from sandbox import raycast
+from sandbox.motion import make_script
+from sandbox.params import robot_params, sonar_params
+from sandbox.shapes import Circle, Rect
+from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
+from tests.worlds import lone_robot
+
+R = robot_params().radius_m
+IDEAL = sonar_params()
+L1, L2, R1, R2 = range(4)
+
+
+def wall_world(x0: float, heading: float, sonar=IDEAL) -> World:
+    # The right wall at x = 2.0; the others far away.
+    return lone_robot(
+        bounds=(-20.0, -20.0, 2.0, 20.0), start=(x0, 0.0), heading=heading, sonar=sonar
+    )
+
+
+@pytest.mark.parametrize("x0", [1.5, 1.6, 1.75])
+def test_beam_square_to_a_wall_reads_the_gap_from_the_hull(x0):
+    world = wall_world(x0, heading=math.radians(-30))  # L2 (+30 deg) now points along +x
+    assert world.readings[0, L2] == pytest.approx(2.0 - x0 - R, abs=1e-3)
+
+
+@pytest.mark.parametrize("heading_deg", [-20.0, -45.0, 10.0])
+def test_oblique_wall_reads_the_shortest_ray_of_the_cone(heading_deg):
+    x0 = 1.5
+    world = wall_world(x0, math.radians(heading_deg))
+    axis = math.radians(heading_deg + 30.0)
+    half = math.radians(IDEAL.aperture_deg) / 2
+    rays = axis + np.linspace(-half, half, IDEAL.rays)
+    gap = 2.0 - x0 - R * math.cos(axis)
+    expected = min(gap / math.cos(a) for a in rays if math.cos(a) > 0)
+    assert world.readings[0, L2] == pytest.approx(min(expected, IDEAL.max_range_m), abs=1e-3)
+
+
+def test_circle_on_the_beam_axis_reads_centre_distance_minus_radius():
+    axis = math.radians(-90)  # R2
+    origin = np.array([R * math.cos(axis), R * math.sin(axis)])
+    centre = origin + 0.5 * np.array([math.cos(axis), math.sin(axis)])
+    world = lone_robot(obstacles=[Circle(*centre, 0.1)])
+    assert world.readings[0, R2] == pytest.approx(0.4, abs=1e-3)
+    assert world.readings[0, [L1, L2, R1]] == pytest.approx([IDEAL.max_range_m] * 3)
+
+
+def test_readings_are_clipped_to_the_blind_zone_and_the_range():
+    near = lone_robot(obstacles=[Circle(0.0, R + 0.01 + 0.05, 0.05)])  # 1 cm off the L1 sensor
+    assert near.readings[0, L1] == pytest.approx(IDEAL.min_range_m)
+    far = lone_robot(obstacles=[Circle(0.0, R + 1.5, 0.05)])
+    assert far.readings[0, L1] == pytest.approx(IDEAL.max_range_m)
+
+
+@pytest.mark.parametrize(("off_axis_deg", "seen"), [(0.0, True), (6.0, True), (14.0, False)])
+def test_cone_sees_inside_the_aperture_and_not_outside(off_axis_deg, seen):
+    # A post (3.4 deg wide as seen) 0.5 m from the L1 sensor, off the beam axis; the
+    # aperture is 15 deg, cast as rays 3.75 deg apart.
+    a = math.radians(90 + off_axis_deg)
+    origin = np.array([0.0, R])
+    post = origin + 0.5 * np.array([math.cos(a), math.sin(a)])
+    world = lone_robot(obstacles=[Circle(*post, 0.03)])
+    reading = world.readings[0, L1]
+    assert bool(reading < IDEAL.max_range_m) is seen
+
+
+def test_echo_is_lost_beyond_the_incidence_limit():
+    grazing = sonar_params(max_incidence_deg=60.0)
+    # L2 axis hits the wall at 70 deg from its normal.
+    heading = math.radians(70 - 30)
+    assert wall_world(1.9, heading, grazing).readings[0, L2] == IDEAL.max_range_m
+    assert wall_world(1.9, heading, IDEAL).readings[0, L2] < IDEAL.max_range_m
+
+
+def test_a_robot_alone_never_sees_its_own_hull():
+    world = lone_robot()
+    np.testing.assert_array_equal(world.readings, IDEAL.max_range_m)
+
+
+def test_robots_and_moving_obstacles_appear_on_the_sonar():
+    mover = MoverSpec((0.0, -0.6), make_script("line", 0.0))
+    spec = WorldSpec(
+        (-5, -5, 5, 5),
+        [RobotSpec((0, 0), 0.0, (1, 0)), RobotSpec((0.0, 0.6), 0.0, (1, 0))],
+        [],
+        [mover],
+    )
+    world = World(spec, robot_params(), IDEAL, seed=0)
+    assert world.readings[0, L1] == pytest.approx(0.6 - 2 * R, abs=1e-3)  # the other robot
+    assert world.readings[0, R2] == pytest.approx(0.6 - 2 * R, abs=1e-3)  # the mover
+
+
+def test_noise_has_the_configured_mean_and_spread():
+    noisy = sonar_params(noise_std_m=0.01)
+    world = wall_world(1.5, math.radians(-30), noisy)
+    samples = []
+    for _ in range(3000):
+        world.step([0.0], [0.0])
+        samples.append(world.readings[0, L2])
+    samples = np.array(samples)
+    truth = 2.0 - 1.5 - R
+    assert samples.mean() == pytest.approx(truth, abs=4 * 0.01 / math.sqrt(len(samples)))
+    assert samples.std() == pytest.approx(0.01, rel=0.06)
+
+
+def test_dropouts_read_max_range_at_the_configured_rate():
+    lossy = sonar_params(dropout_prob=0.2)
+    world = wall_world(1.5, math.radians(-30), lossy)
+    lost = 0
+    for _ in range(2000):
+        world.step([0.0], [0.0])
+        lost += world.readings[0, L2] == IDEAL.max_range_m
+    assert lost / 2000 == pytest.approx(0.2, abs=0.03)
+
+
+def test_readings_are_held_between_samples():
+    slow = sonar_params(noise_std_m=0.01, period_s=0.3)
+    world = wall_world(1.5, math.radians(-30), slow)
+    history = []
+    for _ in range(9):
+        world.step([0.0], [0.0])
+        history.append(world.readings[0, L2])
+    changes = np.flatnonzero(np.diff(history)) + 1
+    np.testing.assert_array_equal(changes, [2, 5, 8])  # new samples at t = 0.3, 0.6, 0.9 s
+
+
+def test_compiled_caster_matches_pymunk_segment_queries():
+    rng = np.random.default_rng(7)
+    space = pymunk.Space()
+    circles = []
+    for _ in range(15):
+        x, y, r = rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(0.05, 0.3)
+        space.add(pymunk.Circle(space.static_body, r, (x, y)))
+        circles.append((x, y, r, -1.0))
+    box = Rect(0.5, -0.5, 0.3, 0.2, 0.4)
+    space.add(pymunk.Poly(space.static_body, box.corners()))
+    segments = np.array(box.segments())
+    origins = rng.uniform(-2.5, 2.5, (400, 2))
+    angles = rng.uniform(-math.pi, math.pi, 400)
+    directions = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    ours = raycast.cast(
+        origins, directions, np.full(400, -2.0), np.array(circles), segments, 3.0, -1.0
+    )
+    checked = 0
+    for k in range(400):
+        start = tuple(origins[k])
+        if space.point_query_nearest(start, 0.0, pymunk.ShapeFilter()) is not None:
+            continue  # pymunk reports inside starts differently
+        end = tuple(origins[k] + 3.0 * directions[k])
+        hit = space.segment_query_first(start, end, 0.0, pymunk.ShapeFilter())
+        expected = 3.0 if hit is None else hit.alpha * 3.0
+        assert ours[k] == pytest.approx(expected, abs=1e-6)
+        checked += 1
+    assert checked > 300
