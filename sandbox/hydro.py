@@ -40,16 +40,18 @@ class Hydrodynamics:
 
     def forcing(
         self, vx: float, vy: float, angle: float, r: float, surge_n: float, yaw_nm: float
-    ) -> tuple[float, float, float]:
-        """Force (world frame, N) and torque (N m) that advance the state exactly over dt."""
+    ) -> tuple[float, float, float, float]:
+        """Force (world frame, N) and torque (N m) that advance the state exactly over dt, and
+        the jets' power |X u_water| + |N r| (W) at the start of the step."""
         rx, ry = vx - self.cx, vy - self.cy
+        c, s = math.cos(angle), math.sin(angle)
         damp, decay = self.lin, self._decay
         if self.quad:
             damp += self.quad * math.hypot(rx, ry)
             decay = math.exp(-self.dt * damp / self.mass)
         # Steady velocity relative to the water under the held thrust.
-        sx = surge_n * math.cos(angle) / damp
-        sy = surge_n * math.sin(angle) / damp
+        sx = surge_n * c / damp
+        sy = surge_n * s / damp
         nvx = self.cx + sx + (rx - sx) * decay
         nvy = self.cy + sy + (ry - sy) * decay
 
@@ -61,4 +63,5 @@ class Hydrodynamics:
         nr = steady_r + (r - steady_r) * ydecay
 
         k = self.mass / self.dt
-        return k * (nvx - vx), k * (nvy - vy), self.inertia / self.dt * (nr - r)
+        power = abs(surge_n * (rx * c + ry * s)) + abs(yaw_nm * r)
+        return k * (nvx - vx), k * (nvy - vy), self.inertia / self.dt * (nr - r), power

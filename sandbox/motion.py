@@ -83,15 +83,23 @@ Script = Line | Waypoints
 
 
 def make_script(kind: str, speed_m_s: float, **params) -> Script:
-    """A script by name: ``line`` (heading_deg, at_wall), ``shuttle`` (a, b), ``loop`` (points)."""
+    """A script by name: ``line`` (heading_deg, at_wall), ``shuttle`` (a, b), ``loop`` (points);
+    every kind also takes ``delay_s``."""
     if speed_m_s < 0:
         raise ConfigError(f"obstacle_speed={speed_m_s} must be >= 0 (m/s)")
-    delay = float(params.pop("delay_s", 0.0))
+    allowed = {"line": {"heading_deg", "at_wall"}, "shuttle": {"a", "b"}, "loop": {"points"}}
+    if kind not in allowed:
+        raise ConfigError(f"motion={kind!r} is unknown; choose one of {sorted(allowed)}")
+    unknown = sorted(set(params) - allowed[kind] - {"delay_s"})
+    if unknown:
+        raise ConfigError(
+            f"motion {kind!r}: unknown key(s) {unknown}; allowed: "
+            f"{sorted(allowed[kind] | {'delay_s'})}"
+        )
+    delay = float(params.get("delay_s", 0.0))
     if kind == "line":
-        heading = math.radians(float(params.pop("heading_deg", 0.0)))
-        return Line(speed_m_s, heading, params.pop("at_wall", "reflect"), delay)
+        heading = math.radians(float(params.get("heading_deg", 0.0)))
+        return Line(speed_m_s, heading, params.get("at_wall", "reflect"), delay)
     if kind == "shuttle":
-        return Waypoints([tuple(params.pop("a")), tuple(params.pop("b"))], speed_m_s, delay)
-    if kind == "loop":
-        return Waypoints([tuple(p) for p in params.pop("points")], speed_m_s, delay)
-    raise ConfigError(f"motion={kind!r} is unknown; choose one of ['line', 'shuttle', 'loop']")
+        return Waypoints([tuple(params["a"]), tuple(params["b"])], speed_m_s, delay)
+    return Waypoints([tuple(p) for p in params["points"]], speed_m_s, delay)

@@ -63,6 +63,8 @@ class Sonar:
 
     def _corrupt(self, ranges: np.ndarray) -> np.ndarray:
         p = self.params
+        if p.noise_std_m == 0 and p.dropout_prob == 0:
+            return np.maximum(ranges, p.min_range_m, out=ranges)
         echo = ranges < p.max_range_m
         if p.noise_std_m > 0:
             ranges = ranges + echo * self.rng.normal(0.0, p.noise_std_m, ranges.shape)

@@ -25,6 +25,10 @@ from sandbox.sonar import Sonar
 
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
+# The property setters themselves: pymunk's own __setattr__ wrapper costs as much as the
+# physics sub-step in the hot loop, and only serves type checkers.
+_set_force = pymunk.Body.force.fset
+_set_torque = pymunk.Body.torque.fset
 
 
 @dataclasses.dataclass(frozen=True)
@@ -178,16 +182,16 @@ class World:
             r = next(iter(body.shapes)).radius
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
         forcing, dt = self.hydro.forcing, self.dt
-        cx, cy = self.spec.current_m_s
+        energy = self.energy_j
         for _ in range(self.substeps):
             for i, body in enumerate(self.bodies):
                 vx, vy = body.velocity
-                angle, r = body.angle, body.angular_velocity
-                fx, fy, torque = forcing(vx, vy, angle, r, surge[i], yaw[i])
-                body.force = (fx, fy)
-                body.torque = torque
-                u_water = (vx - cx) * math.cos(angle) + (vy - cy) * math.sin(angle)
-                self.energy_j[i] += (abs(surge[i] * u_water) + abs(yaw[i] * r)) * dt
+                fx, fy, torque, power = forcing(
+                    vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
+                )
+                _set_force(body, (fx, fy))
+                _set_torque(body, torque)
+                energy[i] += power * dt
             self._ticks += 1
             self.space.step(dt)
         self._sync()
