@@ -55,7 +55,7 @@ def main() -> None:
         world = build(n)
         surge = [0.5 * world.robot.max_surge_n] * n
         yaw = [0.1 * world.robot.max_yaw_nm] * n
-        full = rate(lambda w=world: w.step(surge, yaw))
+        full = rate(lambda w=world, s=surge, y=yaw: w.step(s, y))
         space, dt, k = world.space, world.dt, world.substeps
 
         def bare(space=space, dt=dt, k=k):

@@ -10,7 +10,6 @@ sampled and every robot's clearance is measured with compiled kernels (``sandbox
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Sequence
 
 import numpy as np
