@@ -196,9 +196,11 @@ class World:
         self._sync()
 
     def _sync(self) -> None:
-        """Refresh the pose arrays, the sonar and the clearances after a change of state."""
+        """Refresh the state arrays, the sonar and the clearances after a change of state."""
         n = len(self.bodies)
-        self.poses = np.array([(*b.position, b.angle) for b in self.bodies]).reshape(n, 3)
+        rows = [(*b.position, b.angle, *b.velocity, b.angular_velocity) for b in self.bodies]
+        self.robot_states = np.array(rows).reshape(n, 6)  # x, y, psi, vx, vy, r
+        self.poses = self.robot_states[:, :3]
         m0 = self._n_static
         for j, body in enumerate(self.movers):
             self.circles[m0 + j, :2] = body.position
@@ -221,7 +223,7 @@ class World:
 
     def velocities(self) -> np.ndarray:
         """World-frame velocities (vx, vy, r) of every robot, (n_robots, 3)."""
-        return np.array([(*b.velocity, b.angular_velocity) for b in self.bodies]).reshape(-1, 3)
+        return self.robot_states[:, 3:]
 
     def body_velocities(self) -> np.ndarray:
         """Body-frame velocities over ground (u surge, v sway, r yaw rate), (n_robots, 3)."""

@@ -1,0 +1,12 @@
+# Episode, reward and stepping settings of the PettingZoo environment.
+control_period_s: 0.1            # one env step = the sonar interval (Sec. 2.3)
+substeps: 5                      # physics sub-steps per control period: 20 ms keeps a robot at
+                                 # top speed within 2 mm and a 0.3 m/s mover within 6 mm per step
+max_time_s: 120.0                # truncation; the basic controller needs under 60 s in the paper
+arrival_tolerance_m: 0.05        # a robot whose centre is this close to its target has arrived
+terminate_on_collision: false    # true: a contact ends that robot's episode
+reward:                          # for learning agents; the paper's controllers ignore it
+  progress_per_m: 10.0           # per metre of approach to the target
+  contact: -1.0                  # per contact that begins
+  arrival: 10.0                  # once, on arrival
+  time_per_s: -0.1               # per second of episode time

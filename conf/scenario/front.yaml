@@ -1,0 +1,22 @@
+# The paper's "moving obstacle ahead" (Sec. 4.1, Tables 3-4): another SUR drives straight at the
+# robot along the start-target line. Coordinates are the paper's NDI tracker frame (m); the
+# 2.5 m x 2.0 m tank is placed so that the start at x = 0 fits a 0.155 m hull.
+builder: fixed
+tank_m: [-0.2, 0.0, 2.3, 2.0]    # xmin, ymin, xmax, ymax (m)
+robots:
+  - start: [0.0, 0.95]           # m
+    target: [2.1, 0.95]          # m
+    heading_deg: null            # null = facing the target
+obstacles: []                    # static obstacles: a list of {circle: [x, y, r]} /
+                                 # {rect: [x, y, w, h, angle_deg]}, or a count drawn at random
+movers:
+  - start: [1.6, 0.95]           # m, on the start-target line
+    motion: line                 # towards the robot, halting at the far wall
+    heading_deg: 180.0
+    at_wall: stop
+    radius_m: 0.155              # another SUR hull (the paper's slave robot)
+obstacle_speed: 0.2              # m/s; the paper used 20-50 cm/s in simulation (Table 3)
+jitter:                          # per-seed variation, like the paper's repeated runs
+  start_m: 0.02                  # uniform +- on each start coordinate (m)
+  heading_deg: 5.0               # uniform +- on the start heading (deg)
+  mover_delay_s: 1.0             # movers start after U(0, this) seconds

@@ -1,0 +1,21 @@
+# Several robots on a ring, each heading for the point opposite its start, so every path crosses
+# the centre; static obstacles and a moving obstacle on top. Every robot sees the others.
+builder: ring
+robots: 4                        # number of robots
+ring_radius_m: 1.4               # grows to fit more robots: max(this, 0.1 m x robots)
+tank_margin_m: 0.6               # tank = ring plus this margin on every side (m)
+obstacles: 6                     # static obstacles drawn at random, clear of starts and targets
+field:
+  size_range_m: [0.06, 0.15]
+  rect_fraction: 0.3
+  min_gap_m: 0.1
+  wall_gap_m: 0.05
+  keepout_m: 0.4
+  max_layouts: 50
+movers:
+  - start: [0.4, 0.4]            # m from the tank's lower-left corner
+    motion: line
+    heading_deg: 35.0
+    at_wall: reflect
+    radius_m: 0.155
+obstacle_speed: 0.1              # m/s

@@ -1,0 +1,18 @@
+# The paper's Fig. 8 setting: an unknown field of static obstacles (20 or 30 in the paper), start
+# and target drawn per seed at least `min_separation_m` apart, or given.
+builder: random
+tank_m: [0.0, 0.0, 5.0, 4.0]     # xmin, ymin, xmax, ymax (m): 20 m2 for 20-30 obstacles
+obstacles: 20                    # count of static obstacles
+field:
+  size_range_m: [0.1, 0.22]      # circle radius / box half-side (m)
+  rect_fraction: 0.3             # share of boxes among the obstacles
+  min_gap_m: 0.1                 # free space between two obstacles' bounding circles (m)
+  wall_gap_m: 0.05               # free space between an obstacle and a wall (m)
+  keepout_m: 0.45                # clear radius around every start and target (m)
+  max_layouts: 50                # layouts drawn before giving up
+start: null                      # [x, y] m, or null to draw one per seed
+target: null                     # [x, y] m, or null to draw one per seed
+min_separation_m: 3.0            # start-target distance when drawn (m)
+wall_margin_m: 0.4               # drawn starts/targets stay this far from the walls (m)
+movers: []
+obstacle_speed: 0.2              # m/s, for any movers

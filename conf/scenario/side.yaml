@@ -1,0 +1,21 @@
+# The paper's "moving obstacle on the side" (Sec. 4.2, Tables 3-4): another SUR crosses the
+# start-target line, starting on the robot's right (as in the paper's simulation, Fig. 10).
+# Coordinates are the paper's NDI tracker frame (m).
+builder: fixed
+tank_m: [-0.2, 0.0, 2.3, 2.0]    # xmin, ymin, xmax, ymax (m)
+robots:
+  - start: [0.3, 1.2]            # m
+    target: [1.6, 0.38]          # m
+    heading_deg: null            # null = facing the target
+obstacles: []
+movers:
+  - start: [0.565, 0.323]        # 0.6 m right of the point 45 % along the path
+    motion: shuttle              # back and forth across the path
+    a: [0.565, 0.323]
+    b: [1.205, 1.339]            # 0.6 m left of that point
+    radius_m: 0.155
+obstacle_speed: 0.2              # m/s
+jitter:
+  start_m: 0.02
+  heading_deg: 5.0
+  mover_delay_s: 1.0

@@ -1,0 +1,1 @@
+"""The study: sweeps over scenarios and agents, per-episode metrics and statistical tables."""

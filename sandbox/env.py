@@ -1,0 +1,319 @@
+"""The PettingZoo environment: one agent per SUR robot in a scenario's world."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium
+import numpy as np
+from gymnasium.utils import seeding
+from pettingzoo import ParallelEnv
+
+from sandbox import contract, scenarios
+from sandbox.observe import observe
+from sandbox.params import ConfigError, load_yaml, robot_params, sonar_params
+from sandbox.world import World
+
+SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
+YAW_RATE_BOUND_RAD_S = 10.0
+
+
+class SURParallelEnv(ParallelEnv):
+    """Spherical underwater robots finding their way to targets among unknown obstacles.
+
+    ## Description
+    Each agent is one SUR (Guo, Li, Guo 2020) in a pymunk tank with static and moving obstacles.
+    It senses the world only through four ultrasonic rangers and knows where its target lies;
+    it acts with its water jets. Moving obstacles follow scripts and are not agents.
+
+    ## Action Space
+    ``Box(-1, 1, (2,), float32)``: index 0 is the surge force X and index 1 the yaw moment N, as
+    fractions of the jets' limits (forward and counter-clockwise positive). Out-of-range actions
+    are clipped.
+
+    ## Observation Space
+    ``Box(float32, (9,))`` per agent:
+
+    | Num | Observation                                   | Unit  | Min   | Max        |
+    |-----|-----------------------------------------------|-------|-------|------------|
+    | 0   | sonar L1, left (+90 deg)                      | m     | 0     | max range  |
+    | 1   | sonar L2, front-left (+30 deg)                | m     | 0     | max range  |
+    | 2   | sonar R1, front-right (-30 deg)               | m     | 0     | max range  |
+    | 3   | sonar R2, right (-90 deg)                     | m     | 0     | max range  |
+    | 4   | target bearing alpha, CCW positive (left > 0) | rad   | -pi   | pi         |
+    | 5   | distance to the target                        | m     | 0     | tank diag. |
+    | 6   | surge velocity u (body frame, over ground)    | m/s   | -1    | 1          |
+    | 7   | sway velocity v (body frame, left > 0)        | m/s   | -1    | 1          |
+    | 8   | yaw rate r (CCW positive)                     | rad/s | -10   | 10         |
+
+    A sonar reading equal to the max range (0.8 m by default) means no echo. Velocities are
+    clipped to the bounds. Ground truth (pose, clearance, contacts) is in ``infos``, never in
+    the observation. Later additions will go after index 8.
+
+    ## Rewards
+    Per step: ``progress_per_m`` times the approach to the target, ``contact`` per contact that
+    began, ``arrival`` once on arrival, ``time_per_s`` times the step length.
+
+    ## Starting State
+    Drawn by the scenario from the seed: obstacle layout, start and target (where random), small
+    jitter of the paper scenarios' starts, mover timing, sonar noise.
+
+    ## Episode End
+    1. Termination: the robot's centre is within ``arrival_tolerance_m`` of its target, or, with
+       ``terminate_on_collision=True``, it touched anything.
+    2. Truncation: ``max_time_s`` of simulated time have passed (``max_cycles`` steps if given).
+    A finished robot leaves ``agents`` but stays in the water, parked with its jets off, so it is
+    still an obstacle to the others.
+
+    ## Arguments
+    ``scenario`` (front, side, random, multi, or any ``conf/scenario`` name), ``obstacles``,
+    ``obstacle_speed`` (m/s), ``robots``, ``target`` and ``start`` ([x, y] m) override the
+    scenario; ``robot`` and ``sonar`` are config names or dicts of overrides (a dict may name
+    its base with ``name``); the episode keys of ``conf/env/default.yaml``; ``render_mode``
+    (``"rgb_array"`` or ``"human"``) and ``render_size`` (pixels).
+
+    ## Example
+    >>> import sandbox
+    >>> env = sandbox.parallel_env(scenario="front")
+    >>> obs, infos = env.reset(seed=1)
+    >>> obs["sur_0"].shape
+    (9,)
+    >>> obs, rewards, terms, truncs, infos = env.step({"sur_0": [1.0, 0.0]})
+    """
+
+    metadata = {
+        "name": "sur_sandbox_v0",
+        "render_modes": ["human", "rgb_array"],
+        "render_fps": 10,
+        "is_parallelizable": True,
+    }
+
+    def __init__(
+        self,
+        scenario: str = "front",
+        *,
+        obstacles: int | list | None = None,
+        obstacle_speed: float | None = None,
+        robots: int | None = None,
+        target: tuple[float, float] | None = None,
+        start: tuple[float, float] | None = None,
+        robot: str | dict | None = None,
+        sonar: str | dict | None = None,
+        render_mode: str | None = None,
+        render_size: tuple[int, int] = (640, 512),
+        max_cycles: int | None = None,
+        **episode: Any,
+    ):
+        settings = load_yaml("env", "default")
+        unknown = sorted(set(episode) - set(settings))
+        if unknown:
+            raise ConfigError(f"unknown env argument(s) {unknown}; allowed: {sorted(settings)}")
+        settings.update(episode)
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ConfigError(
+                f"render_mode={render_mode!r} must be one of "
+                f"{self.metadata['render_modes']} or None"
+            )
+        self.render_mode, self.render_size = render_mode, render_size
+        self.period_s = float(settings["control_period_s"])
+        self.substeps = int(settings["substeps"])
+        self.max_time_s = float(settings["max_time_s"])
+        if max_cycles is not None:
+            self.max_time_s = max_cycles * self.period_s
+        if self.max_time_s <= 0:
+            raise ConfigError(f"max_time_s={self.max_time_s} must be > 0 (s)")
+        self.tolerance_m = float(settings["arrival_tolerance_m"])
+        self.terminate_on_collision = bool(settings["terminate_on_collision"])
+        self.weights = dict(settings["reward"])
+        name, overrides = _named(robot, "sur")
+        self.robot = robot_params(name, **overrides)
+        name, overrides = _named(sonar, "us1000")
+        self.sonar_params = sonar_params(name, **overrides)
+        self.scenario = scenarios.scenario_config(
+            scenario,
+            obstacles=obstacles,
+            obstacle_speed=obstacle_speed,
+            robots=robots,
+            target=target,
+            start=start,
+        )
+        # A trial layout checks the config now and tells how many robots there are.
+        self.world = self._make_world(np.random.default_rng(0))
+        n = len(self.world.bodies)
+        self.possible_agents = [f"sur_{i}" for i in range(n)]
+        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        self.agents: list[str] = []
+        self._obs_space = self._observation_space()
+        self._act_space = gymnasium.spaces.Box(-1.0, 1.0, (contract.ACT_SIZE,), np.float32)
+        self.state_space = self._state_space()
+        self.np_random, _ = seeding.np_random(None)
+        self._renderer = None
+        self._window = None
+
+    # -- spaces ------------------------------------------------------------------------------
+    def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._obs_space
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._act_space
+
+    def _observation_space(self) -> gymnasium.spaces.Box:
+        xmin, ymin, xmax, ymax = self.world.spec.bounds
+        rng_max = self.sonar_params.max_range_m
+        s, w = SPEED_BOUND_M_S, YAW_RATE_BOUND_RAD_S
+        low = np.array([0, 0, 0, 0, -math.pi, 0, -s, -s, -w], np.float32)
+        high = np.array(
+            [rng_max] * 4 + [math.pi, math.hypot(xmax - xmin, ymax - ymin), s, s, w], np.float32
+        )
+        self._obs_low, self._obs_high = low, high
+        return gymnasium.spaces.Box(low, high, dtype=np.float32)
+
+    def _state_space(self) -> gymnasium.spaces.Box:
+        """Every robot's (x, y, psi, vx, vy, r, target x, target y), then every mover's
+        (x, y, vx, vy); positions in metres, psi wrapped to [-pi, pi]."""
+        xmin, ymin, xmax, ymax = self.world.spec.bounds
+        s, w = SPEED_BOUND_M_S, YAW_RATE_BOUND_RAD_S
+        robot_low = [xmin, ymin, -math.pi, -s, -s, -w, xmin, ymin]
+        robot_high = [xmax, ymax, math.pi, s, s, w, xmax, ymax]
+        n, m = len(self.world.bodies), len(self.world.movers)
+        low = np.array(robot_low * n + [xmin, ymin, -s, -s] * m, np.float32)
+        high = np.array(robot_high * n + [xmax, ymax, s, s] * m, np.float32)
+        self._state_low, self._state_high = low, high
+        return gymnasium.spaces.Box(low, high, dtype=np.float32)
+
+    # -- episode -----------------------------------------------------------------------------
+    def _make_world(self, rng: np.random.Generator) -> World:
+        spec = scenarios.build(self.scenario, rng, self.robot.radius_m)
+        seed = int(rng.integers(2**63))
+        return World(spec, self.robot, self.sonar_params, seed, self.period_s, self.substeps)
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self.np_random, _ = seeding.np_random(seed)
+        self.world = self._make_world(self.np_random)
+        self.agents = list(self.possible_agents)
+        self._targets = np.array([r.target for r in self.world.spec.robots], dtype=float)
+        self._contacts_seen = 0
+        self._contact_counts = np.zeros(len(self.possible_agents), dtype=int)
+        self._reached = np.zeros(len(self.possible_agents), dtype=bool)
+        obs = self._observe()
+        self._distance = obs[:, contract.DISTANCE].astype(float)
+        if self._renderer is not None:
+            self._renderer.reset()
+        return (
+            {a: obs[i] for i, a in enumerate(self.agents)},
+            {a: self._info(i) for i, a in enumerate(self.agents)},
+        )
+
+    def step(self, actions: dict[str, Any]):
+        n = len(self.possible_agents)
+        surge, yaw = np.zeros(n), np.zeros(n)
+        for agent, action in actions.items():
+            if agent in self.agents:  # actions for finished or unknown agents are ignored
+                i = self._index[agent]
+                surge[i] = min(max(float(action[0]), -1.0), 1.0) * self.robot.max_surge_n
+                yaw[i] = min(max(float(action[1]), -1.0), 1.0) * self.robot.max_yaw_nm
+        self.world.step(surge, yaw)
+        obs = self._observe()
+        new_contacts = self._count_new_contacts()
+        distance = obs[:, contract.DISTANCE].astype(float)
+        w = self.weights
+        timed_out = self.world.time_s >= self.max_time_s - 1e-9
+        observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
+        for agent in self.agents:
+            i = self._index[agent]
+            arrived = bool(distance[i] <= self.tolerance_m)
+            self._reached[i] |= arrived
+            reward = w["progress_per_m"] * (self._distance[i] - distance[i])
+            reward += w["contact"] * new_contacts[i] + w["time_per_s"] * self.period_s
+            reward += w["arrival"] * arrived
+            observations[agent] = obs[i]
+            rewards[agent] = float(reward)
+            terminations[agent] = arrived or (self.terminate_on_collision and new_contacts[i] > 0)
+            truncations[agent] = timed_out and not terminations[agent]
+            infos[agent] = self._info(i)
+        self._distance = distance
+        self.agents = [a for a in self.agents if not (terminations[a] or truncations[a])]
+        if self.render_mode == "human":
+            self.render()
+        return observations, rewards, terminations, truncations, infos
+
+    def _count_new_contacts(self) -> np.ndarray:
+        counts = np.zeros(len(self.possible_agents), dtype=int)
+        for contact in self.world.contacts[self._contacts_seen :]:
+            counts[contact.robot] += 1
+        self._contacts_seen = len(self.world.contacts)
+        self._contact_counts += counts
+        return counts
+
+    def _observe(self) -> np.ndarray:
+        world = self.world
+        out = np.empty((len(self.possible_agents), contract.OBS_SIZE), np.float32)
+        return observe(
+            world.robot_states, self._targets, world.readings, self._obs_low, self._obs_high, out
+        )
+
+    def _info(self, i: int) -> dict[str, Any]:
+        x, y, psi = self.world.poses[i]
+        return {
+            "position_m": (float(x), float(y)),
+            "heading_rad": float(psi),
+            "target_m": tuple(self._targets[i]),
+            "clearance_m": float(self.world.clearance[i]),
+            "contacts": int(self._contact_counts[i]),
+            "reached": bool(self._reached[i]),
+            "time_s": self.world.time_s,
+        }
+
+    def state(self) -> np.ndarray:
+        world = self.world
+        robots = world.robot_states.copy()
+        robots[:, 2] = np.angle(np.exp(1j * robots[:, 2]))
+        parts = [np.column_stack([robots, self._targets]).ravel(), world.mover_states().ravel()]
+        state = np.concatenate(parts).astype(np.float32)
+        return np.clip(state, self._state_low, self._state_high, out=state)
+
+    # -- rendering ---------------------------------------------------------------------------
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            gymnasium.logger.warn("render() called without a render_mode")
+            return None
+        from sandbox.render import Renderer
+
+        if self._renderer is None:
+            self._renderer = Renderer(*self.render_size)
+        done = {i for a, i in self._index.items() if a not in self.agents}
+        frame = self._renderer.frame(self.world, done=done)
+        if self.render_mode == "rgb_array":
+            return frame
+        self._show(frame)
+        return None
+
+    def _show(self, frame: np.ndarray) -> None:
+        """Blit a frame to a pygame window (a no-op window under SDL_VIDEODRIVER=dummy)."""
+        import pygame
+
+        if self._window is None:
+            pygame.display.init()
+            self._window = pygame.display.set_mode(frame.shape[1::-1])
+        pygame.surfarray.blit_array(self._window, frame.swapaxes(0, 1))
+        pygame.event.pump()
+        pygame.display.flip()
+
+    def close(self) -> None:
+        self._renderer = None
+        if self._window is not None:
+            import pygame
+
+            pygame.display.quit()
+            self._window = None
+
+
+def _named(value: str | dict | None, default: str) -> tuple[str, dict[str, Any]]:
+    """``"noisy"`` -> (noisy, {}); ``{"name": "noisy", "noise_std_m": 0.01}`` -> (noisy, the
+    overrides); ``{"noise_std_m": 0.01}`` -> (the default, the overrides)."""
+    if value is None or isinstance(value, str):
+        return value or default, {}
+    values = dict(value)
+    return values.pop("name", default), values

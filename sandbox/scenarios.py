@@ -1,0 +1,195 @@
+"""Scenario builders: turn a scenario's config (``conf/scenario/*.yaml``) and a seed into a world.
+
+A scenario YAML names its ``builder``; the builders below lay out the tank, the robots with
+their targets, the static obstacles and the moving obstacles. ``fixed`` places everything where
+the config says (the paper's front and side experiments), ``random`` draws a solvable obstacle
+field and, unless given, a start and target per seed (the paper's Fig. 8), and ``ring`` puts
+several robots on a ring with crossing paths. A new scenario is a new YAML, and only a new kind
+of layout needs a new builder here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from sandbox.layout import FieldSpec, random_field
+from sandbox.motion import make_script
+from sandbox.params import ConfigError, load_yaml
+from sandbox.shapes import make_obstacle
+from sandbox.world import MoverSpec, RobotSpec, WorldSpec
+
+Builder = Callable[[dict[str, Any], np.random.Generator, float], WorldSpec]
+BUILDERS: dict[str, Builder] = {}
+
+# Keys a user may override from the command line or the env's keyword arguments.
+OVERRIDES = ("obstacles", "obstacle_speed", "robots", "target", "start")
+
+
+def register(name: str) -> Callable[[Builder], Builder]:
+    def add(fn: Builder) -> Builder:
+        BUILDERS[name] = fn
+        return fn
+
+    return add
+
+
+def scenario_config(name: str, **overrides: Any) -> dict[str, Any]:
+    """The scenario's YAML with ``overrides`` applied (None means keep the YAML's value)."""
+    cfg = load_yaml("scenario", name)
+    for key, value in overrides.items():
+        if key not in OVERRIDES:
+            raise ConfigError(f"scenario override {key!r} is unknown; allowed: {list(OVERRIDES)}")
+        if value is not None:
+            cfg[key] = value
+    cfg["name"] = name
+    return cfg
+
+
+def build(cfg: dict[str, Any], rng: np.random.Generator, hull_radius_m: float) -> WorldSpec:
+    """Lay out the world of one episode."""
+    return BUILDERS[cfg["builder"]](cfg, rng, hull_radius_m)
+
+
+def _point(value: Any, key: str, bounds, margin: float) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{key}={value!r} must be a point [x, y] in metres") from None
+    xmin, ymin, xmax, ymax = bounds
+    if not (xmin + margin <= x <= xmax - margin and ymin + margin <= y <= ymax - margin):
+        raise ConfigError(
+            f"{key}=[{x:g}, {y:g}] is outside the tank: allowed x in [{xmin + margin:g}, "
+            f"{xmax - margin:g}], y in [{ymin + margin:g}, {ymax - margin:g}] (m)"
+        )
+    return x, y
+
+
+def _bounds(cfg) -> tuple[float, float, float, float]:
+    xmin, ymin, xmax, ymax = (float(v) for v in cfg["tank_m"])
+    if not (xmax > xmin and ymax > ymin):
+        raise ConfigError(f"tank_m={cfg['tank_m']} must be [xmin, ymin, xmax, ymax], max > min")
+    return xmin, ymin, xmax, ymax
+
+
+def _obstacle_count(cfg) -> int:
+    count = cfg.get("obstacles", 0)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+        raise ConfigError(f"obstacles={count!r} must be a whole number >= 0 (or a list)")
+    return count
+
+
+def _static(cfg, bounds, pairs, rng, hull) -> list:
+    spec = cfg.get("obstacles", [])
+    if isinstance(spec, list | tuple):
+        return [make_obstacle(dict(o)) for o in spec]
+    field = FieldSpec(count=_obstacle_count(cfg), **cfg.get("field", {}))
+    return random_field(field, bounds, pairs, rng, hull)
+
+
+def _movers(cfg, rng, offset=(0.0, 0.0)) -> list[MoverSpec]:
+    speed = float(cfg.get("obstacle_speed", 0.0))
+    delay_max = float(cfg.get("jitter", {}).get("mover_delay_s", 0.0))
+    movers = []
+    for entry in cfg.get("movers", []):
+        params = dict(entry)
+        start = params.pop("start")
+        radius = float(params.pop("radius_m", 0.155))
+        kind = params.pop("motion")
+        for key in ("a", "b"):
+            if key in params:
+                params[key] = (params[key][0] + offset[0], params[key][1] + offset[1])
+        if "points" in params:
+            params["points"] = [(p[0] + offset[0], p[1] + offset[1]) for p in params["points"]]
+        params.setdefault("delay_s", rng.uniform(0.0, delay_max) if delay_max else 0.0)
+        start = (start[0] + offset[0], start[1] + offset[1])
+        movers.append(MoverSpec(start, make_script(kind, speed, **params), radius))
+    return movers
+
+
+def _facing(start, target) -> float:
+    return math.atan2(target[1] - start[1], target[0] - start[0])
+
+
+@register("fixed")
+def fixed(cfg, rng, hull) -> WorldSpec:
+    """Starts, targets and movers where the config puts them, jittered per seed."""
+    bounds = _bounds(cfg)
+    jitter = cfg.get("jitter", {})
+    robots = []
+    entries = cfg["robots"]
+    if not isinstance(entries, list | tuple):
+        raise ConfigError(
+            f"robots={entries!r} cannot be set in scenario {cfg['name']!r}: it "
+            "places its robots itself; use scenario=multi for N robots"
+        )
+    if cfg.get("target") is not None or cfg.get("start") is not None:
+        entries = [{**entries[0], **{k: cfg[k] for k in ("start", "target") if cfg.get(k)}}]
+    for i, entry in enumerate(entries):
+        start = _point(entry["start"], f"robots[{i}].start", bounds, hull)
+        target = _point(entry["target"], f"robots[{i}].target", bounds, 0.0)
+        dx, dy = rng.uniform(-1, 1, 2) * float(jitter.get("start_m", 0.0))
+        start = (start[0] + dx, start[1] + dy)
+        heading = entry.get("heading_deg")
+        psi = _facing(start, target) if heading is None else math.radians(heading)
+        psi += math.radians(rng.uniform(-1, 1) * float(jitter.get("heading_deg", 0.0)))
+        robots.append(RobotSpec(start, psi, target))
+    pairs = [(r.start, r.target) for r in robots]
+    return WorldSpec(bounds, robots, _static(cfg, bounds, pairs, rng, hull), _movers(cfg, rng))
+
+
+@register("random")
+def random_scenario(cfg, rng, hull) -> WorldSpec:
+    """A random solvable field; start and target drawn per seed unless given."""
+    bounds = _bounds(cfg)
+    if cfg.get("robots", 1) != 1:
+        raise ConfigError(
+            f"robots={cfg['robots']!r} cannot be set in scenario "
+            f"{cfg['name']!r}: it has one robot; use scenario=multi for N robots"
+        )
+    margin = float(cfg.get("wall_margin_m", 0.4))
+    xmin, ymin, xmax, ymax = bounds
+    separation = float(cfg.get("min_separation_m", 0.0))
+    given_start, given_target = cfg.get("start"), cfg.get("target")
+    start = _point(given_start, "start", bounds, hull) if given_start is not None else None
+    target = _point(given_target, "target", bounds, 0.0) if given_target is not None else None
+    for _ in range(1000):
+        s = start or (
+            rng.uniform(xmin + margin, xmax - margin),
+            rng.uniform(ymin + margin, ymax - margin),
+        )
+        t = target or (
+            rng.uniform(xmin + margin, xmax - margin),
+            rng.uniform(ymin + margin, ymax - margin),
+        )
+        if math.dist(s, t) >= separation or (start and target):
+            break
+    else:
+        raise ConfigError(f"min_separation_m={separation} cannot fit in tank_m={list(bounds)}")
+    robots = [RobotSpec(s, _facing(s, t), t)]
+    obstacles = _static(cfg, bounds, [(s, t)], rng, hull)
+    return WorldSpec(bounds, robots, obstacles, _movers(cfg, rng))
+
+
+@register("ring")
+def ring(cfg, rng, hull) -> WorldSpec:
+    """``robots`` robots on a ring, each bound for the opposite point, so all paths cross."""
+    n = cfg["robots"]
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ConfigError(f"robots={n!r} must be a whole number >= 1")
+    radius = max(float(cfg["ring_radius_m"]), 0.1 * n)
+    side = 2 * (radius + float(cfg["tank_margin_m"]))
+    bounds = (0.0, 0.0, side, side)
+    c = side / 2
+    phase = rng.uniform(0, 2 * math.pi)
+    robots = []
+    for i in range(n):
+        a = phase + 2 * math.pi * i / n
+        start = (c + radius * math.cos(a), c + radius * math.sin(a))
+        target = (c - radius * math.cos(a), c - radius * math.sin(a))
+        robots.append(RobotSpec(start, _facing(start, target), target))
+    pairs = [(r.start, r.target) for r in robots]
+    return WorldSpec(bounds, robots, _static(cfg, bounds, pairs, rng, hull), _movers(cfg, rng))
