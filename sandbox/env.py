@@ -67,7 +67,8 @@ class SURParallelEnv(ParallelEnv):
     still an obstacle to the others.
 
     ## Arguments
-    ``scenario`` (front, side, random, multi, or any ``conf/scenario`` name), ``obstacles``,
+    ``scenario`` (front, side, random, multi, any ``conf/scenario`` name, or a scenario config
+    as a dict with its ``builder``), ``obstacles``,
     ``obstacle_speed`` (m/s), ``robots``, ``target`` and ``start`` ([x, y] m) override the
     scenario; ``robot`` and ``sonar`` are config names or dicts of overrides (a dict may name
     its base with ``name``); the episode keys of ``conf/env/default.yaml``; ``render_mode``
@@ -91,7 +92,7 @@ class SURParallelEnv(ParallelEnv):
 
     def __init__(
         self,
-        scenario: str = "front",
+        scenario: str | dict[str, Any] = "front",
         *,
         obstacles: int | list | None = None,
         obstacle_speed: float | None = None,

@@ -23,7 +23,9 @@ class ConfigError(ValueError):
 
 
 def load_yaml(group: str, name: str) -> dict[str, Any]:
-    """Return ``conf/<group>/<name>.yaml`` as a dict, resolving a simple in-group defaults list."""
+    """Return ``conf/<group>/<name>.yaml`` as a dict, resolving the two defaults-list forms the
+    tree uses, as Hydra would: ``- base`` (another config of the same group, merged under this
+    one) and ``- /other_group: name`` (that config, nested under the key ``other_group``)."""
     path = resources.files("conf") / group / f"{name}.yaml"
     if not path.is_file():
         choices = sorted(
@@ -35,7 +37,10 @@ def load_yaml(group: str, name: str) -> dict[str, Any]:
     node = OmegaConf.to_container(OmegaConf.create(path.read_text()), resolve=True)
     merged: dict[str, Any] = {}
     for base in node.pop("defaults", []):
-        if base != "_self_":
+        if isinstance(base, dict):
+            ((other, choice),) = base.items()
+            merged[other.lstrip("/")] = load_yaml(other.lstrip("/"), choice)
+        elif base != "_self_":
             merged.update(load_yaml(group, base))
     merged.update(node)
     return merged

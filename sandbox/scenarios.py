@@ -37,15 +37,24 @@ def register(name: str) -> Callable[[Builder], Builder]:
     return add
 
 
-def scenario_config(name: str, **overrides: Any) -> dict[str, Any]:
-    """The scenario's YAML with ``overrides`` applied (None means keep the YAML's value)."""
-    cfg = load_yaml("scenario", name)
+def scenario_config(scenario: str | dict[str, Any], **overrides: Any) -> dict[str, Any]:
+    """A scenario config, by name (``conf/scenario/<name>.yaml``) or as a dict already composed
+    (by Hydra, say), with ``overrides`` applied (None means keep the config's value)."""
+    if isinstance(scenario, str):
+        cfg = {**load_yaml("scenario", scenario), "name": scenario}
+    else:
+        cfg = dict(scenario)
+        cfg.setdefault("name", "custom")
+    if cfg.get("builder") not in BUILDERS:
+        raise ConfigError(
+            f"scenario {cfg['name']!r}: builder={cfg.get('builder')!r} is unknown; "
+            f"choose one of {sorted(BUILDERS)}"
+        )
     for key, value in overrides.items():
         if key not in OVERRIDES:
             raise ConfigError(f"scenario override {key!r} is unknown; allowed: {list(OVERRIDES)}")
         if value is not None:
             cfg[key] = value
-    cfg["name"] = name
     return cfg
 
 

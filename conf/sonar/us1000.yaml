@@ -5,8 +5,10 @@
 mount_deg: [90.0, 30.0, -30.0, -90.0]   # L1 left, L2 front-left, R1 front-right, R2 right; from the bow, CCW positive
 max_range_m: 0.8                 # detection range (Sec. 3.2); a reading of max_range_m means no echo
 min_range_m: 0.02                # blind zone: a nearer echo reads as min_range_m (typical 2 cm)
-aperture_deg: 15.0               # full beam width, cast as a fan of rays; the first echo wins (typical 15 deg)
-rays: 5                          # rays per beam across the aperture
+aperture_deg: 60.0               # full beam width, cast as a fan of rays; the first echo wins. 40 kHz
+                                 # open transducers spread 50-80 deg at -6 dB; 60 deg makes the two front
+                                 # beams (+-30 deg) meet on the bow, so nothing ahead is unseen
+rays: 7                          # rays per beam across the aperture (10 deg apart)
 max_incidence_deg: null          # echo lost when the surface is hit more obliquely than this; null = always echoes
 noise_std_m: 0.0                 # Gaussian range noise (1 sigma); e.g. 0.005 for a realistic ranger
 dropout_prob: 0.0                # chance that a reading is lost (reads max_range_m); e.g. 0.02

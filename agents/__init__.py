@@ -1,0 +1,57 @@
+"""Controllers that drive the SURs of the sandbox, one instance per robot.
+
+>>> import agents
+>>> controller = agents.make("fuzzy")
+>>> controller.reset(seed=0)
+>>> controller.act(observation)  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from agents.base import Controller, act_all
+from sandbox.params import ConfigError, load_yaml
+
+
+def config(name: str, **params: Any) -> dict[str, Any]:
+    """The agent's config from ``conf/agent/<name>.yaml`` with ``params`` merged in."""
+    cfg = load_yaml("agent", name)
+    for key, value in params.items():
+        if isinstance(value, dict) and isinstance(cfg.get(key), dict):
+            cfg[key] = {**cfg[key], **value}
+        else:
+            cfg[key] = value
+    return cfg
+
+
+def instantiate(cfg: dict[str, Any]) -> Any:
+    """Build a controller from an agent config (``_target_`` and its keyword arguments); the
+    ``label`` key names the agent in results and is not passed on."""
+    from hydra.errors import InstantiationException
+    from hydra.utils import instantiate as hydra_instantiate
+
+    kwargs = {k: v for k, v in dict(cfg).items() if k != "label"}
+    target = kwargs.get("_target_")
+    if not target or target == "???":
+        raise ConfigError(
+            "agent._target_ is not set; give the controller class, e.g. "
+            "agent._target_=my_pkg.MyController"
+        )
+    try:
+        controller = hydra_instantiate(kwargs, _convert_="all")
+    except InstantiationException as err:
+        first = str(err).strip().splitlines()[0]
+        raise ConfigError(f"agent._target_={target}: {first}") from None
+    for method in ("reset", "act"):
+        if not callable(getattr(controller, method, None)):
+            raise ConfigError(f"agent._target_={target} has no {method}() method")
+    return controller
+
+
+def make(name: str, **params: Any) -> Any:
+    """A controller by agent name (``fuzzy``, ``basic``, ``apf``, ``random``, ...)."""
+    return instantiate(config(name, **params))
+
+
+__all__ = ["Controller", "act_all", "config", "instantiate", "make"]

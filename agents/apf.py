@@ -1,0 +1,53 @@
+"""Artificial potential field on the sonar: pulled to the target, pushed from echoes.
+
+The target pulls with a unit force along its bearing. Each beam with an echo at distance
+d < d0 pushes with k (1/d - 1/d0) / d^2 (Khatib 1986) along the opposite of its mounting
+direction. The sum, in the body frame, gives the heading change (its angle) and the speed (the
+cruise speed scaled by how much of the sum points forward), flown by the pilot.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from agents.guidance import GuidanceController
+from sandbox import contract
+from sandbox.params import sonar_params
+
+
+class PotentialFieldController(GuidanceController):
+    """Reactive potential-field navigation on the four sonar beams."""
+
+    def __init__(
+        self,
+        pilot: dict[str, Any],
+        attraction: float,
+        repulsion: float,
+        influence_m: float,
+        cruise_speed: float,
+        robot: str = "sur",
+        sonar: str = "us1000",
+        ignore_beyond_target: bool = True,
+    ):
+        super().__init__(pilot, robot, sonar, ignore_beyond_target)
+        mounts = np.radians(sonar_params(sonar).mount_deg)
+        self.beam_dirs = np.stack([np.cos(mounts), np.sin(mounts)], axis=1)
+        self.attraction, self.repulsion = attraction, repulsion
+        self.influence, self.cruise_speed = influence_m, cruise_speed
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        obs = observation
+        alpha = float(obs[contract.ALPHA])
+        fx, fy = self.attraction * math.cos(alpha), self.attraction * math.sin(alpha)
+        d = np.maximum(self.sonar(obs), 1e-3)
+        push = np.where(
+            d < self.influence, self.repulsion * (1 / d - 1 / self.influence) / d**2, 0.0
+        )
+        fx -= float(push @ self.beam_dirs[:, 0])
+        fy -= float(push @ self.beam_dirs[:, 1])
+        theta = math.atan2(fy, fx)
+        speed = self.cruise_speed * max(0.0, math.cos(theta))
+        return self.pilot.command(theta, speed, obs)

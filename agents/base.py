@@ -1,0 +1,46 @@
+"""What every controller is: a per-robot object with ``reset`` and ``act``.
+
+A controller drives one robot from that robot's observation (``sandbox.contract``) to its action
+(surge and yaw fractions in [-1, 1]). Entry points make one instance per robot. A class that can
+decide for many robots faster at once overrides ``act_many``; the default loops over ``act``.
+Any class with ``reset`` and ``act`` works: it need not inherit from ``Controller``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+
+class Controller:
+    """Base class with the protocol's defaults."""
+
+    def reset(self, seed: int | None = None) -> None:
+        """Forget the last episode; ``seed`` seeds any randomness the controller has."""
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        """The action, shape (2,), for one robot's observation, shape (9,) or longer."""
+        raise NotImplementedError
+
+    @classmethod
+    def act_many(cls, controllers: Sequence[Controller], observations: np.ndarray) -> np.ndarray:
+        """Actions (n, 2) of ``controllers`` (one per robot) for observations (n, 9)."""
+        return np.array(
+            [c.act(o) for c, o in zip(controllers, observations, strict=True)], dtype=np.float32
+        ).reshape(-1, 2)
+
+
+def act_all(controllers: Sequence, observations: np.ndarray) -> np.ndarray:
+    """Actions for every robot, batching the robots whose controllers share a class."""
+    actions = np.zeros((len(controllers), 2), dtype=np.float32)
+    groups: dict[type, list[int]] = {}
+    for i, c in enumerate(controllers):
+        groups.setdefault(type(c), []).append(i)
+    for cls, idx in groups.items():
+        many = getattr(cls, "act_many", None)
+        if many is None:
+            actions[idx] = [controllers[i].act(observations[i]) for i in idx]
+        else:
+            actions[idx] = many([controllers[i] for i in idx], observations[idx])
+    return actions

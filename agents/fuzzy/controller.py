@@ -1,0 +1,76 @@
+"""The fuzzy planner as a controller: sonar minima per side and the bearing in, jets out."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from agents.fuzzy.inference import infer, infer_one
+from agents.fuzzy.rulebase import RuleBase
+from agents.fuzzy.table import ResponseTable
+from agents.guidance import GuidanceController
+from sandbox import contract
+from sandbox.params import ConfigError
+
+INFERENCES = ("exact", "table")
+
+
+class FuzzyController(GuidanceController):
+    """d_left = min(L1, L2), d_right = min(R1, R2) and alpha through the Mamdani rule base give
+    a heading change theta and a motion step S_a; the pilot flies theta at S_a x
+    ``speed_per_step`` of the top speed."""
+
+    def __init__(
+        self,
+        pilot: dict[str, Any],
+        table: str = "amended",
+        combine: str = "nearest_side",
+        vz: str = "VS",
+        inference: str = "exact",
+        speed_per_step: float = 1 / 6,
+        robot: str = "sur",
+        sonar: str = "us1000",
+        ignore_beyond_target: bool = True,
+    ):
+        super().__init__(pilot, robot, sonar, ignore_beyond_target)
+        if inference not in INFERENCES:
+            raise ConfigError(f"inference={inference!r} is unknown; choose one of {INFERENCES}")
+        self.rules = RuleBase.from_yaml(table=table, combine=combine, vz=vz)
+        self.table = ResponseTable.build(self.rules) if inference == "table" else None
+        self.speed_per_step = speed_per_step
+
+    def decide(self, obs: np.ndarray) -> tuple[float, float]:
+        """(theta_rad, S_a) for one observation."""
+        l1, l2, r1, r2 = self.sonar(obs)
+        d_left, d_right = min(l1, l2), min(r1, r2)
+        alpha = float(obs[contract.ALPHA])
+        if self.table is not None:
+            return self.table.infer_one(d_left, d_right, alpha)
+        return infer_one(d_left, d_right, alpha, self.rules)
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        theta, step = self.decide(observation)
+        return self.pilot.command(theta, step * self.speed_per_step, observation)
+
+    @classmethod
+    def act_many(
+        cls, controllers: Sequence[FuzzyController], observations: np.ndarray
+    ) -> np.ndarray:
+        """One batched inference for robots that share a rule base; the rest one by one."""
+        first = controllers[0]
+        if any(c.rules is not first.rules or c.table is not None for c in controllers):
+            return super().act_many(controllers, observations)
+        obs = np.asarray(observations)
+        readings = np.array([c.sonar(o) for c, o in zip(controllers, obs, strict=True)])
+        d_left = np.minimum(readings[:, 0], readings[:, 1])
+        d_right = np.minimum(readings[:, 2], readings[:, 3])
+        theta, step = infer(d_left, d_right, obs[:, contract.ALPHA], first.rules)
+        return np.array(
+            [
+                c.pilot.command(t, s * c.speed_per_step, o)
+                for c, t, s, o in zip(controllers, theta, step, obs, strict=True)
+            ],
+            dtype=np.float32,
+        )

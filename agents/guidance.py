@@ -1,0 +1,43 @@
+"""Shared plumbing of the controllers that steer through the pilot."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from agents.base import Controller
+from agents.pilot import Pilot
+from sandbox import contract
+from sandbox.params import robot_params, sonar_params
+
+
+class GuidanceController(Controller):
+    """A controller that decides a heading change and a speed and lets the pilot fly them.
+
+    With ``ignore_beyond_target`` (our amendment; the paper is silent), an echo from farther
+    away than the target itself (hull-to-echo range plus the hull radius beyond the target
+    distance) is read as no echo: a wall behind the target is not in the way, and without this
+    a robot whose target lies 5 cm from a wall, as in the paper's tank, is turned away from it.
+    """
+
+    def __init__(
+        self,
+        pilot: dict[str, Any],
+        robot: str = "sur",
+        sonar: str = "us1000",
+        ignore_beyond_target: bool = True,
+    ):
+        params = robot_params(robot)
+        self.pilot = Pilot(params, **pilot)
+        self.hull_radius = params.radius_m
+        self.max_range = sonar_params(sonar).max_range_m
+        self.ignore_beyond_target = ignore_beyond_target
+
+    def sonar(self, obs: np.ndarray) -> np.ndarray:
+        """The four readings the controller acts on (m), L1, L2, R1, R2."""
+        readings = np.asarray(obs[contract.SONAR], dtype=float)
+        if not self.ignore_beyond_target:
+            return readings
+        beyond = readings + self.hull_radius > float(obs[contract.DISTANCE])
+        return np.where(beyond, self.max_range, readings)

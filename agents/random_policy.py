@@ -1,0 +1,28 @@
+"""A random policy: uniform surge and yaw fractions, each held for a few steps."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from agents.base import Controller
+
+
+class RandomController(Controller):
+    """Uniform random actions in [-1, 1]^2, redrawn every ``hold_steps`` steps."""
+
+    def __init__(self, hold_steps: int = 1):
+        if hold_steps < 1:
+            raise ValueError(f"hold_steps={hold_steps} must be >= 1")
+        self.hold_steps = hold_steps
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        self.rng = np.random.default_rng(seed)
+        self._steps = 0
+        self._action = np.zeros(2, dtype=np.float32)
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        if self._steps % self.hold_steps == 0:
+            self._action = self.rng.uniform(-1.0, 1.0, 2).astype(np.float32)
+        self._steps += 1
+        return self._action.copy()

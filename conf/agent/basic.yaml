@@ -1,0 +1,17 @@
+# The paper's "basic control method", which it does not define: a crisp switcher between going
+# to the target and avoiding, with the safety distances of Eq. 13-14 as thresholds on the sonar
+# readings (see agents/basic.py for the rule).
+defaults:
+  - /pilot: default
+  - _self_
+_target_: agents.basic.BasicController
+label: basic
+turning_radius_m: 0.158          # R at top speed (Eq. 13-14)
+side_turn_deg: 60.0              # turn that Eq. 14 assumes for an obstacle on the side (theta)
+lag_m: 0.015                     # distance run during one 100 ms read interval (Sec. 2.3)
+avoid_turn_deg: 45.0             # fixed heading change while avoiding (deg)
+avoid_speed: 0.5                 # speed while avoiding, fraction of top speed
+cruise_speed: 1.0                # speed while going to the target, fraction of top speed
+robot: sur                       # robot model the pilot is tuned on (conf/robot)
+sonar: us1000                    # sonar whose max range means "no echo" (conf/sonar)
+ignore_beyond_target: true       # an echo farther than the target is not in the way (our amendment)
