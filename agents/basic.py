@@ -5,11 +5,11 @@ the paper's own safety distances as thresholds on the sonar readings: ahead (bea
 D = R + R_r of Eq. 13, beside (beams L1, R2) D = R (1 - cos theta) + R_r of Eq. 14, each plus
 the distance run in one 100 ms read interval. The paper measures D from the robot's centre; we
 apply it to the readings, which are measured from the hull, so the switch keeps one hull radius
-of margin (with the bare d_o = R, a robot meeting a 5 cm/s mover head-on has 1 s left to turn). While
-every beam is clear it heads straight for the target at cruise speed; as soon as one beam reads
-inside its threshold it turns away from the nearer side by a fixed angle at reduced speed, and
-it switches back the moment the beams clear. Having no memory and no hysteresis, it dithers at
-the threshold, which is the jitter the paper reports.
+of margin (with the bare d_o = R, a robot meeting a 5 cm/s mover head-on has 1 s left to
+turn). While every beam is clear it heads straight for the target at cruise speed; as soon as
+one beam reads inside its threshold it turns away from the nearer side by a fixed angle at
+reduced speed, and it switches back the moment the beams clear. Having no memory and no
+hysteresis, it dithers at the threshold, which is the jitter the paper reports.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium
 import numpy as np
@@ -83,7 +83,7 @@ class SURParallelEnv(ParallelEnv):
     >>> obs, rewards, terms, truncs, infos = env.step({"sur_0": [1.0, 0.0]})
     """
 
-    metadata = {
+    metadata: ClassVar[dict[str, Any]] = {
         "name": "sur_sandbox_v0",
         "render_modes": ["human", "rgb_array"],
         "render_fps": 10,
