@@ -129,6 +129,7 @@ class SURParallelEnv(ParallelEnv):
         self.weights = dict(settings["reward"])
         name, overrides = _named(robot, "sur")
         self.robot = robot_params(name, **overrides)
+        self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         name, overrides = _named(sonar, "us1000")
         self.sonar_params = sonar_params(name, **overrides)
         self.scenario = scenarios.scenario_config(
@@ -195,11 +196,12 @@ class SURParallelEnv(ParallelEnv):
         self.world = self._make_world(self.np_random)
         self.agents = list(self.possible_agents)
         self._targets = np.array([r.target for r in self.world.spec.robots], dtype=float)
+        self._target_points = [tuple(t) for t in self._targets.tolist()]
         self._contacts_seen = 0
-        self._contact_counts = np.zeros(len(self.possible_agents), dtype=int)
-        self._reached = np.zeros(len(self.possible_agents), dtype=bool)
+        self._contact_counts = [0] * len(self.possible_agents)
+        self._reached = [False] * len(self.possible_agents)
         obs = self._observe()
-        self._distance = obs[:, contract.DISTANCE].astype(float)
+        self._distance = obs[:, contract.DISTANCE].tolist()
         if self._renderer is not None:
             self._renderer.reset()
         return (
@@ -208,30 +210,32 @@ class SURParallelEnv(ParallelEnv):
         )
 
     def step(self, actions: dict[str, Any]):
-        n = len(self.possible_agents)
-        surge, yaw = np.zeros(n), np.zeros(n)
+        surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
+        xmax, nmax = self._max_surge_n, self._max_yaw_nm
         for agent, action in actions.items():
             if agent in self.agents:  # actions for finished or unknown agents are ignored
                 i = self._index[agent]
-                surge[i] = min(max(float(action[0]), -1.0), 1.0) * self.robot.max_surge_n
-                yaw[i] = min(max(float(action[1]), -1.0), 1.0) * self.robot.max_yaw_nm
-        self.world.step(surge, yaw)
+                surge[i] = min(max(float(action[0]), -1.0), 1.0) * xmax
+                yaw[i] = min(max(float(action[1]), -1.0), 1.0) * nmax
+        world = self.world
+        world.step(surge, yaw)
         obs = self._observe()
         new_contacts = self._count_new_contacts()
-        distance = obs[:, contract.DISTANCE].astype(float)
+        distance = obs[:, contract.DISTANCE].tolist()
         w = self.weights
-        timed_out = self.world.time_s >= self.max_time_s - 1e-9
+        per_step = w["time_per_s"] * self.period_s
+        timed_out = world.time_s >= self.max_time_s - 1e-9
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
         for agent in self.agents:
             i = self._index[agent]
-            arrived = bool(distance[i] <= self.tolerance_m)
+            arrived = distance[i] <= self.tolerance_m
             self._reached[i] |= arrived
-            reward = w["progress_per_m"] * (self._distance[i] - distance[i])
-            reward += w["contact"] * new_contacts[i] + w["time_per_s"] * self.period_s
-            reward += w["arrival"] * arrived
+            touched = new_contacts[i] if new_contacts else 0
+            reward = w["progress_per_m"] * (self._distance[i] - distance[i]) + per_step
+            reward += w["contact"] * touched + w["arrival"] * arrived
             observations[agent] = obs[i]
-            rewards[agent] = float(reward)
-            terminations[agent] = arrived or (self.terminate_on_collision and new_contacts[i] > 0)
+            rewards[agent] = reward
+            terminations[agent] = arrived or (self.terminate_on_collision and touched > 0)
             truncations[agent] = timed_out and not terminations[agent]
             infos[agent] = self._info(i)
         self._distance = distance
@@ -240,12 +244,16 @@ class SURParallelEnv(ParallelEnv):
             self.render()
         return observations, rewards, terminations, truncations, infos
 
-    def _count_new_contacts(self) -> np.ndarray:
-        counts = np.zeros(len(self.possible_agents), dtype=int)
-        for contact in self.world.contacts[self._contacts_seen :]:
+    def _count_new_contacts(self) -> list[int] | None:
+        """Contacts begun per robot since the last call, or None when there were none."""
+        contacts = self.world.contacts
+        if len(contacts) == self._contacts_seen:
+            return None
+        counts = [0] * len(self.possible_agents)
+        for contact in contacts[self._contacts_seen :]:
             counts[contact.robot] += 1
-        self._contacts_seen = len(self.world.contacts)
-        self._contact_counts += counts
+            self._contact_counts[contact.robot] += 1
+        self._contacts_seen = len(contacts)
         return counts
 
     def _observe(self) -> np.ndarray:
@@ -256,14 +264,14 @@ class SURParallelEnv(ParallelEnv):
         )
 
     def _info(self, i: int) -> dict[str, Any]:
-        x, y, psi = self.world.poses[i]
+        x, y, psi = self.world.poses[i].tolist()
         return {
-            "position_m": (float(x), float(y)),
-            "heading_rad": float(psi),
-            "target_m": tuple(self._targets[i]),
+            "position_m": (x, y),
+            "heading_rad": psi,
+            "target_m": self._target_points[i],
             "clearance_m": float(self.world.clearance[i]),
-            "contacts": int(self._contact_counts[i]),
-            "reached": bool(self._reached[i]),
+            "contacts": self._contact_counts[i],
+            "reached": self._reached[i],
             "time_s": self.world.time_s,
         }
 
