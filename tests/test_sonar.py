@@ -59,24 +59,34 @@ def test_readings_are_clipped_to_the_blind_zone_and_the_range():
     assert far.readings[0, L1] == pytest.approx(IDEAL.max_range_m)
 
 
-@pytest.mark.parametrize(("off_axis_deg", "seen"), [(0.0, True), (6.0, True), (14.0, False)])
-def test_cone_sees_inside_the_aperture_and_not_outside(off_axis_deg, seen):
-    # A post (3.4 deg wide as seen) 0.5 m from the L1 sensor, off the beam axis; the
-    # aperture is 15 deg, cast as rays 3.75 deg apart.
+NARROW = sonar_params(aperture_deg=15.0, rays=5)  # rays 3.75 deg apart
+
+
+@pytest.mark.parametrize(
+    ("sonar", "off_axis_deg", "seen"),
+    [
+        (NARROW, 0.0, True),
+        (NARROW, 6.0, True),
+        (NARROW, 14.0, False),
+        (IDEAL, 25.0, True),
+        (IDEAL, 42.0, False),
+    ],
+)
+def test_cone_sees_inside_the_aperture_and_not_outside(sonar, off_axis_deg, seen):
+    # A post 3.4 deg wide as seen, 0.5 m from the L1 sensor, off the beam axis.
     a = math.radians(90 + off_axis_deg)
     origin = np.array([0.0, R])
     post = origin + 0.5 * np.array([math.cos(a), math.sin(a)])
-    world = lone_robot(obstacles=[Circle(*post, 0.03)])
-    reading = world.readings[0, L1]
-    assert bool(reading < IDEAL.max_range_m) is seen
+    world = lone_robot(obstacles=[Circle(*post, 0.03)], sonar=sonar)
+    assert bool(world.readings[0, L1] < sonar.max_range_m) is seen
 
 
 def test_echo_is_lost_beyond_the_incidence_limit():
-    grazing = sonar_params(max_incidence_deg=60.0)
-    # L2 axis hits the wall at 70 deg from its normal.
+    grazing = sonar_params(aperture_deg=15.0, rays=5, max_incidence_deg=60.0)
+    # The L2 axis hits the wall at 70 deg from its normal; the cone spans 62.5-77.5 deg.
     heading = math.radians(70 - 30)
     assert wall_world(1.9, heading, grazing).readings[0, L2] == IDEAL.max_range_m
-    assert wall_world(1.9, heading, IDEAL).readings[0, L2] < IDEAL.max_range_m
+    assert wall_world(1.9, heading, NARROW).readings[0, L2] < IDEAL.max_range_m
 
 
 def test_a_robot_alone_never_sees_its_own_hull():
