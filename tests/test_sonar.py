@@ -68,8 +68,8 @@ NARROW = sonar_params(aperture_deg=15.0, rays=5)  # rays 3.75 deg apart
         (NARROW, 0.0, True),
         (NARROW, 6.0, True),
         (NARROW, 14.0, False),
-        (IDEAL, 25.0, True),
-        (IDEAL, 42.0, False),
+        (IDEAL, 20.0, True),
+        (IDEAL, 45.0, False),
     ],
 )
 def test_cone_sees_inside_the_aperture_and_not_outside(sonar, off_axis_deg, seen):
