@@ -42,7 +42,7 @@ class Episode:
     scene: Scene
 
 
-def _scene(world, mover_tracks: list[np.ndarray]) -> Scene:
+def _scene(world, mover_tracks: np.ndarray) -> Scene:
     from sandbox.shapes import Circle
 
     obstacles = world.spec.obstacles
@@ -55,7 +55,7 @@ def _scene(world, mover_tracks: list[np.ndarray]) -> Scene:
         boxes=np.array(boxes, dtype=float).reshape(-1, 4, 2),
         starts=np.array([r.start for r in world.spec.robots], dtype=float),
         targets=np.array([r.target for r in world.spec.robots], dtype=float),
-        movers=np.array(mover_tracks, dtype=float).reshape(len(radii), -1, 2),
+        movers=np.asarray(mover_tracks, dtype=float),
         mover_radius=np.array(radii, dtype=float),
     )
 

@@ -62,7 +62,8 @@ class SURParallelEnv(ParallelEnv):
     ## Episode End
     1. Termination: the robot's centre is within ``arrival_tolerance_m`` of its target, or, with
        ``terminate_on_collision=True``, it touched anything.
-    2. Truncation: ``max_time_s`` of simulated time have passed (``max_cycles`` steps if given).
+    2. Truncation: ``max_time_s`` of simulated time have passed (``max_cycles`` steps if given);
+       the default is the scenario's own ``max_time_s`` if it has one, else the env default.
     A finished robot leaves ``agents`` but stays in the water, parked with its jets off, so it is
     still an obstacle to the others.
 
@@ -111,6 +112,16 @@ class SURParallelEnv(ParallelEnv):
         if unknown:
             raise ConfigError(f"unknown env argument(s) {unknown}; allowed: {sorted(settings)}")
         settings.update(episode)
+        self.scenario = scenarios.scenario_config(
+            scenario,
+            obstacles=obstacles,
+            obstacle_speed=obstacle_speed,
+            robots=robots,
+            target=target,
+            start=start,
+        )
+        if "max_time_s" not in episode and "max_time_s" in self.scenario:
+            settings["max_time_s"] = self.scenario["max_time_s"]  # the arena's own limit
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ConfigError(
                 f"render_mode={render_mode!r} must be one of "
@@ -132,14 +143,6 @@ class SURParallelEnv(ParallelEnv):
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         name, overrides = _named(sonar, "us1000")
         self.sonar_params = sonar_params(name, **overrides)
-        self.scenario = scenarios.scenario_config(
-            scenario,
-            obstacles=obstacles,
-            obstacle_speed=obstacle_speed,
-            robots=robots,
-            target=target,
-            start=start,
-        )
         # A trial layout checks the config now and tells how many robots there are.
         self.world = self._make_world(np.random.default_rng(0))
         n = len(self.world.bodies)

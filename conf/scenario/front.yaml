@@ -15,7 +15,9 @@ movers:
     heading_deg: 180.0
     at_wall: stop
     radius_m: 0.155              # another SUR hull (the paper's slave robot)
-obstacle_speed: 0.2              # m/s; the paper used 20-50 cm/s in simulation (Table 3)
+obstacle_speed: 0.03             # m/s. The tank's slave SUR speed is not given; at 3 cm/s both of the
+                                 # paper's methods can avoid it. The paper's simulation used 20-50 cm/s
+                                 # (Table 3, garbled): sweep it with experiment=speeds
 jitter:                          # per-seed variation, like the paper's repeated runs
   start_m: 0.02                  # uniform +- on each start coordinate (m)
   heading_deg: 5.0               # uniform +- on the start heading (deg)

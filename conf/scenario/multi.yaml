@@ -19,3 +19,4 @@ movers:
     at_wall: reflect
     radius_m: 0.155
 obstacle_speed: 0.1              # m/s
+max_time_s: 180.0                # this arena's episode time limit (s): paths of 3-5 m at 5-10 cm/s

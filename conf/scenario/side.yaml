@@ -14,7 +14,9 @@ movers:
     a: [0.565, 0.323]
     b: [1.205, 1.339]            # 0.6 m left of that point
     radius_m: 0.155
-obstacle_speed: 0.2              # m/s
+obstacle_speed: 0.03             # m/s. The tank's slave SUR speed is not given; at 3 cm/s both of the
+                                 # paper's methods can avoid it. The paper's simulation used 20-50 cm/s
+                                 # (Table 3, garbled): sweep it with experiment=speeds
 jitter:
   start_m: 0.02
   heading_deg: 5.0
