@@ -25,7 +25,7 @@ class FuzzyController(GuidanceController):
     def __init__(
         self,
         pilot: dict[str, Any],
-        table: str = "amended",
+        table: str = "graded",
         combine: str = "nearest_side",
         vz: str = "VS",
         inference: str = "exact",
