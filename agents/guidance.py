@@ -34,10 +34,27 @@ class GuidanceController(Controller):
         self.max_range = sonar_params(sonar).max_range_m
         self.ignore_beyond_target = ignore_beyond_target
 
-    def sonar(self, obs: np.ndarray) -> np.ndarray:
+    def sonar(self, obs: np.ndarray) -> list[float]:
         """The four readings the controller acts on (m), L1, L2, R1, R2."""
-        readings = np.asarray(obs[contract.SONAR], dtype=float)
+        readings = obs[contract.SONAR].tolist()
         if not self.ignore_beyond_target:
             return readings
-        beyond = readings + self.hull_radius > float(obs[contract.DISTANCE])
-        return np.where(beyond, self.max_range, readings)
+        reach = float(obs[contract.DISTANCE]) - self.hull_radius
+        return [self.max_range if d > reach else d for d in readings]
+
+    def sonar_many(self, obs: np.ndarray) -> np.ndarray:
+        """``sonar`` for a batch of observations (n, 9) of robots configured like this one."""
+        readings = np.asarray(obs[:, contract.SONAR], dtype=float)
+        if not self.ignore_beyond_target:
+            return readings
+        reach = obs[:, contract.DISTANCE, None] - self.hull_radius
+        return np.where(readings > reach, self.max_range, readings)
+
+    def same_setup(self, other: GuidanceController) -> bool:
+        """True when ``other`` senses and flies exactly like this controller."""
+        return (
+            type(other) is type(self)
+            and np.array_equal(other.pilot.constants, self.pilot.constants)
+            and (other.hull_radius, other.max_range, other.ignore_beyond_target)
+            == (self.hull_radius, self.max_range, self.ignore_beyond_target)
+        )

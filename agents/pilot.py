@@ -6,15 +6,41 @@ the pilot flies that on the robot model of Eq. 8. A heading change theta asks fo
 feedforward ``N_r r_d`` plus a proportional term that closes the rate loop in
 ``yaw_time_constant_s``. The speed loop does the same with the surge damping, and ramps the
 speed down near the target so that a robot with a 0.16 m turning radius does not circle a
-target of 5 cm tolerance.
+target of 5 cm tolerance. One compiled kernel serves one robot and a batch alike.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from sandbox import contract
 from sandbox.params import RobotParams
+
+
+@njit(cache=True)
+def _fly(theta, speed_fraction, u, r, distance, k):
+    """(surge, yaw) fractions for one robot; ``k`` holds the pilot's constants."""
+    gain, top_rate, yaw_lin, yaw_quad, yaw_fb = k[0], k[1], k[2], k[3], k[4]
+    slow_radius, min_speed, top_speed, lin, quad = k[5], k[6], k[7], k[8], k[9]
+    surge_fb, max_surge, max_yaw = k[10], k[11], k[12]
+    rate = min(max(gain * theta, -top_rate), top_rate)
+    yaw = rate * (yaw_lin + yaw_quad * abs(rate)) + yaw_fb * (rate - r)
+    if distance < slow_radius:
+        speed_fraction *= max(min_speed, distance / slow_radius)
+    speed = speed_fraction * top_speed
+    surge = speed * (lin + quad * abs(speed)) + surge_fb * (speed - u)
+    return min(max(surge / max_surge, -1.0), 1.0), min(max(yaw / max_yaw, -1.0), 1.0)
+
+
+@njit(cache=True)
+def _fly_many(theta, speed_fraction, obs, k, out):
+    for i in range(obs.shape[0]):
+        out[i, 0], out[i, 1] = _fly(theta[i], speed_fraction[i], obs[i, 6], obs[i, 8], obs[i, 5], k)
+    return out
+
+
+assert (contract.U, contract.R, contract.DISTANCE) == (6, 8, 5)  # the indices _fly_many uses
 
 
 class Pilot:
@@ -29,29 +55,46 @@ class Pilot:
         slow_radius_m: float,
         min_speed_fraction: float,
     ):
-        self.robot = robot
         self.gain = heading_gain_per_s
-        self.yaw_feedback = robot.yaw_inertia_kgm2 / yaw_time_constant_s
-        self.surge_feedback = robot.surge_mass_kg / surge_time_constant_s
-        self.slow_radius = slow_radius_m
-        self.min_speed = min_speed_fraction
-        self.top_rate = robot.top_yaw_rate_rad_s
-        self.top_speed = robot.top_speed_m_s
+        self.constants = np.array(
+            [
+                heading_gain_per_s,
+                robot.top_yaw_rate_rad_s,
+                robot.yaw_damping_nms,
+                robot.quadratic_yaw_damping_nms2,
+                robot.yaw_inertia_kgm2 / yaw_time_constant_s,
+                slow_radius_m,
+                min_speed_fraction,
+                robot.top_speed_m_s,
+                robot.linear_damping_ns_per_m,
+                robot.quadratic_damping_ns2_per_m2,
+                robot.surge_mass_kg / surge_time_constant_s,
+                robot.max_surge_n,
+                robot.max_yaw_nm,
+            ]
+        )
 
     def command(self, theta_rad: float, speed_fraction: float, obs: np.ndarray) -> np.ndarray:
         """Action (surge, yaw fractions) that turns by ``theta_rad`` at ``speed_fraction``."""
-        p = self.robot
-        u, r = float(obs[contract.U]), float(obs[contract.R])
-        rate = min(max(self.gain * theta_rad, -self.top_rate), self.top_rate)
-        yaw = rate * (p.yaw_damping_nms + p.quadratic_yaw_damping_nms2 * abs(rate))
-        yaw += self.yaw_feedback * (rate - r)
-        distance = float(obs[contract.DISTANCE])
-        if distance < self.slow_radius:
-            speed_fraction *= max(self.min_speed, distance / self.slow_radius)
-        speed = speed_fraction * self.top_speed
-        surge = speed * (p.linear_damping_ns_per_m + p.quadratic_damping_ns2_per_m2 * abs(speed))
-        surge += self.surge_feedback * (speed - u)
-        return np.array(
-            [min(max(surge / p.max_surge_n, -1.0), 1.0), min(max(yaw / p.max_yaw_nm, -1.0), 1.0)],
-            dtype=np.float32,
+        surge, yaw = _fly(
+            float(theta_rad),
+            float(speed_fraction),
+            float(obs[contract.U]),
+            float(obs[contract.R]),
+            float(obs[contract.DISTANCE]),
+            self.constants,
+        )
+        return np.array([surge, yaw], dtype=np.float32)
+
+    def command_many(
+        self, theta_rad: np.ndarray, speed_fraction: np.ndarray, obs: np.ndarray
+    ) -> np.ndarray:
+        """Actions (n, 2) for n robots flown by pilots with this pilot's constants."""
+        out = np.empty((obs.shape[0], 2), dtype=np.float32)
+        return _fly_many(
+            np.asarray(theta_rad, dtype=float),
+            np.asarray(speed_fraction, float),
+            np.asarray(obs, dtype=float),
+            self.constants,
+            out,
         )

@@ -58,19 +58,20 @@ class FuzzyController(GuidanceController):
     def act_many(
         cls, controllers: Sequence[FuzzyController], observations: np.ndarray
     ) -> np.ndarray:
-        """One batched inference for robots that share a rule base; the rest one by one."""
+        """One batched inference and one batched pilot call for robots configured alike."""
         first = controllers[0]
-        if any(c.rules is not first.rules or c.table is not None for c in controllers):
+        alike = all(
+            first.same_setup(c)
+            and c.rules is first.rules
+            and c.table is None
+            and c.speed_per_step == first.speed_per_step
+            for c in controllers
+        )
+        if not alike:
             return super().act_many(controllers, observations)
         obs = np.asarray(observations)
-        readings = np.array([c.sonar(o) for c, o in zip(controllers, obs, strict=True)])
-        d_left = np.minimum(readings[:, 0], readings[:, 1])
-        d_right = np.minimum(readings[:, 2], readings[:, 3])
+        readings = first.sonar_many(obs)
+        d_left = readings[:, :2].min(axis=1)
+        d_right = readings[:, 2:].min(axis=1)
         theta, step = infer(d_left, d_right, obs[:, contract.ALPHA], first.rules)
-        return np.array(
-            [
-                c.pilot.command(t, s * c.speed_per_step, o)
-                for c, t, s, o in zip(controllers, theta, step, obs, strict=True)
-            ],
-            dtype=np.float32,
-        )
+        return first.pilot.command_many(theta, step * first.speed_per_step, obs)
