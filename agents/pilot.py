@@ -33,14 +33,16 @@ def _fly(theta, speed_fraction, u, r, distance, k):
     return min(max(surge / max_surge, -1.0), 1.0), min(max(yaw / max_yaw, -1.0), 1.0)
 
 
+U, R, DISTANCE = contract.U, contract.R, contract.DISTANCE  # compile-time constants for numba
+
+
 @njit(cache=True)
 def _fly_many(theta, speed_fraction, obs, k, out):
     for i in range(obs.shape[0]):
-        out[i, 0], out[i, 1] = _fly(theta[i], speed_fraction[i], obs[i, 6], obs[i, 8], obs[i, 5], k)
+        out[i, 0], out[i, 1] = _fly(
+            theta[i], speed_fraction[i], obs[i, U], obs[i, R], obs[i, DISTANCE], k
+        )
     return out
-
-
-assert (contract.U, contract.R, contract.DISTANCE) == (6, 8, 5)  # the indices _fly_many uses
 
 
 class Pilot:

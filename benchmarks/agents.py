@@ -17,9 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-# This file's own folder would shadow the ``agents`` package: import from the repo root instead.
-HERE = Path(__file__).resolve().parent
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE] + [str(HERE.parent)]
+# This file's folder, first on the path when run as a script, would shadow the ``agents``
+# package: import from the repo root instead.
+sys.path.remove(str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import agents
 import sandbox
