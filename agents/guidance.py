@@ -9,11 +9,15 @@ import numpy as np
 from agents.base import Controller
 from agents.pilot import Pilot
 from sandbox import contract
-from sandbox.params import robot_params, sonar_params
+from sandbox.params import robot_from, sonar_from
 
 
 class GuidanceController(Controller):
     """A controller that decides a heading change and a speed and lets the pilot fly them.
+
+    ``robot`` and ``sonar`` name the models the pilot is tuned on and whose range means "no
+    echo" (config names, dicts of overrides, or composed configs); the experiment entry points
+    pass the condition's own, so ``robot.jet_thrust_n=0.2`` retunes the pilot too.
 
     With ``ignore_beyond_target`` (our amendment; the paper is silent), an echo from farther
     away than the target itself (hull-to-echo range plus the hull radius beyond the target
@@ -24,14 +28,14 @@ class GuidanceController(Controller):
     def __init__(
         self,
         pilot: dict[str, Any],
-        robot: str = "sur",
-        sonar: str = "us1000",
+        robot: str | dict = "sur",
+        sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
     ):
-        params = robot_params(robot)
+        params = robot_from(robot)
         self.pilot = Pilot(params, **pilot)
         self.hull_radius = params.radius_m
-        self.max_range = sonar_params(sonar).max_range_m
+        self.max_range = sonar_from(sonar).max_range_m
         self.ignore_beyond_target = ignore_beyond_target
 
     def sonar(self, obs: np.ndarray) -> list[float]:

@@ -17,15 +17,17 @@ SCENARIOS = {"front": {}, "side": {}, "random": {"obstacles": 20}, "multi": {"ro
 out = Path(sys.argv[1] if len(sys.argv) > 1 else "results/readme")
 out.mkdir(parents=True, exist_ok=True)
 for name, config in SCENARIOS.items():
-    env = sandbox.parallel_env(scenario=name, **config, render_mode="rgb_array",
-                               render_size=(480, 384))
+    env = sandbox.parallel_env(
+        scenario=name, **config, render_mode="rgb_array", render_size=(480, 384)
+    )
     obs, _ = env.reset(seed=1)
     controllers = [agents.make("fuzzy") for _ in env.possible_agents]
     for _ in range(150):
         if not env.agents:
             break
-        actions = act_all([controllers[int(a[4:])] for a in env.agents],
-                          np.stack([obs[a] for a in env.agents]))
+        actions = act_all(
+            [controllers[int(a[4:])] for a in env.agents], np.stack([obs[a] for a in env.agents])
+        )
         obs, *_ = env.step(dict(zip(env.agents, actions, strict=True)))
         env.render()  # keep the trails growing
     iio.imwrite(out / f"scenario_{name}.png", env.render())

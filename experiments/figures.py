@@ -510,7 +510,7 @@ def make_figures(
     figures: list[tuple[str, Figure | None]] = []
     with mpl.rc_context(STYLE):
         for label, group in _conditions(runs):
-            name = f"trajectories_{_slug(group['job'].iloc[0])}"
+            name = f"trajectories_{_slug(label)}"
             figures.append((name, trajectory_figure(label, group, data)))
         figures.append(("path_time", path_time_figure(summary)))
         figures.append(("cross_track", cross_track_figure(runs, data)))

@@ -12,7 +12,7 @@ from pettingzoo import ParallelEnv
 
 from sandbox import contract, scenarios
 from sandbox.observe import observe
-from sandbox.params import ConfigError, load_yaml, robot_params, sonar_params
+from sandbox.params import ConfigError, load_yaml, robot_from, sonar_from
 from sandbox.world import World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -138,11 +138,9 @@ class SURParallelEnv(ParallelEnv):
         self.tolerance_m = float(settings["arrival_tolerance_m"])
         self.terminate_on_collision = bool(settings["terminate_on_collision"])
         self.weights = dict(settings["reward"])
-        name, overrides = _named(robot, "sur")
-        self.robot = robot_params(name, **overrides)
+        self.robot = robot_from(robot)
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
-        name, overrides = _named(sonar, "us1000")
-        self.sonar_params = sonar_params(name, **overrides)
+        self.sonar_params = sonar_from(sonar)
         # A trial layout checks the config now and tells how many robots there are.
         self.world = self._make_world(np.random.default_rng(0))
         n = len(self.world.bodies)
@@ -320,12 +318,3 @@ class SURParallelEnv(ParallelEnv):
 
             pygame.display.quit()
             self._window = None
-
-
-def _named(value: str | dict | None, default: str) -> tuple[str, dict[str, Any]]:
-    """``"noisy"`` -> (noisy, {}); ``{"name": "noisy", "noise_std_m": 0.01}`` -> (noisy, the
-    overrides); ``{"noise_std_m": 0.01}`` -> (the default, the overrides)."""
-    if value is None or isinstance(value, str):
-        return value or default, {}
-    values = dict(value)
-    return values.pop("name", default), values

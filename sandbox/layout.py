@@ -121,6 +121,15 @@ def _draw(
     return placed
 
 
+def _packs(spec: FieldSpec, width_m: float, height_m: float) -> bool:
+    """False when the obstacles cannot fit at all: even at their smallest, each with half the
+    gap around it, they would cover more of the tank than the densest packing of discs
+    (pi / sqrt(12), about 0.907) allows. Saves drawing layouts that cannot exist."""
+    footprint = math.pi * (spec.size_range_m[0] + spec.min_gap_m / 2) ** 2
+    usable = max(width_m - 2 * spec.wall_gap_m, 0.0) * max(height_m - 2 * spec.wall_gap_m, 0.0)
+    return spec.count * footprint <= math.pi / math.sqrt(12) * usable
+
+
 def random_field(
     spec: FieldSpec,
     bounds: Bounds,
@@ -130,13 +139,15 @@ def random_field(
 ) -> list[Obstacle]:
     """A random solvable field for the (start, target) pairs, or a one-line ``LayoutError``."""
     keepouts = [p for pair in pairs for p in pair]
-    for _ in range(spec.max_layouts):
-        field = _draw(spec, bounds, keepouts, rng)
-        if field is not None and is_solvable(field, bounds, hull_radius, pairs, spec.cell_m):
-            return field
     w, h = bounds[2] - bounds[0], bounds[3] - bounds[1]
+    if _packs(spec, w, h):
+        for _ in range(spec.max_layouts):
+            field = _draw(spec, bounds, keepouts, rng)
+            if field is not None and is_solvable(field, bounds, hull_radius, pairs, spec.cell_m):
+                return field
+    tried = f"after {spec.max_layouts} tries" if _packs(spec, w, h) else "(they cannot fit)"
     raise LayoutError(
         f"no solvable layout of obstacles={spec.count} (size {spec.size_range_m} m, gap "
-        f"{spec.min_gap_m} m) in a {w:g} m x {h:g} m tank after {spec.max_layouts} tries; "
+        f"{spec.min_gap_m} m) in a {w:g} m x {h:g} m tank {tried}; "
         "use fewer or smaller obstacles or a larger tank"
     )

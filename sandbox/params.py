@@ -171,3 +171,24 @@ def robot_params(name: str = "sur", **overrides: Any) -> RobotParams:
 def sonar_params(name: str = "us1000", **overrides: Any) -> SonarParams:
     """Sonar parameters from ``conf/sonar/<name>.yaml`` with keyword overrides."""
     return build(SonarParams, {**load_yaml("sonar", name), **overrides}, "sonar")
+
+
+def _split(value: str | Mapping[str, Any] | None, default: str) -> tuple[str, dict[str, Any]]:
+    """``"noisy"`` -> (noisy, {}); ``{"name": "noisy", "noise_std_m": 0.01}`` -> (noisy, the
+    overrides); ``{"noise_std_m": 0.01}`` or a whole composed config -> (the default, its keys)."""
+    if value is None or isinstance(value, str):
+        return value or default, {}
+    values = dict(value)
+    return values.pop("name", default), values
+
+
+def robot_from(value: str | Mapping[str, Any] | None) -> RobotParams:
+    """Robot parameters from a config name, a dict of overrides, or a composed config."""
+    name, overrides = _split(value, "sur")
+    return robot_params(name, **overrides)
+
+
+def sonar_from(value: str | Mapping[str, Any] | None) -> SonarParams:
+    """Sonar parameters from a config name, a dict of overrides, or a composed config."""
+    name, overrides = _split(value, "us1000")
+    return sonar_params(name, **overrides)

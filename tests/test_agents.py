@@ -106,11 +106,11 @@ def test_pilot_holds_the_commanded_speed_and_yaw_rate_on_the_robot_model():
 
 
 def test_unknown_agents_and_targets_give_one_line_errors():
-    with pytest.raises(ConfigError, match="agent='nobody' is unknown|agent=.nobody"):
+    with pytest.raises(ConfigError, match=r"agent='nobody' is unknown"):
         agents.make("nobody")
-    with pytest.raises(ConfigError, match="agent._target_ is not set"):
+    with pytest.raises(ConfigError, match=r"agent\._target_ is not set"):
         agents.make("external")
-    with pytest.raises(ConfigError, match="no_such.Module"):
+    with pytest.raises(ConfigError, match=r"no_such\.Module"):
         agents.instantiate({"_target_": "no_such.Module"})
 
 

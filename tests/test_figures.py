@@ -59,7 +59,7 @@ def test_every_figure_is_written_as_a_readable_png_and_a_pdf(written):
     folder, paths = written
     names = {path.name for path in paths}
     stems = ["path_time", "cross_track", "sweep_obstacle_speed"]
-    stems += [f"trajectories_obstacle_speed_{v}_scenario_front" for v in ("0p1", "0p2")]
+    stems += [f"trajectories_front_{v}_m_s" for v in ("0p1", "0p2")]
     assert names == {f"{stem}.{ext}" for stem in stems for ext in ("png", "pdf")}
     for path in paths:
         assert path.parent == folder / "figures" and path.exists()

@@ -28,7 +28,7 @@ from agents.fuzzy import ResponseTable, RuleBase, infer, infer_one
 from agents.fuzzy.table import table_error
 from sandbox.params import ConfigError
 
-SPEC = yaml.safe_load((resources.files("conf") / "agent" / "fuzzy_rules.yaml").read_text())
+SPEC = yaml.safe_load((resources.files("conf") / "fuzzy" / "rules.yaml").read_text())
 SIDES = ("obstacle_left", "obstacle_right")
 COMBINES = ("nearest_side", "all_rules")
 VARIANTS = [(table, "VS") for table in SPEC["tables"]] + [("printed", "stop")]

@@ -6,7 +6,7 @@
 (0.0, 5.0)
 
 Conventions (SI in, SI out, the paper's units inside) are in :mod:`agents.fuzzy.inference`;
-the rule tables in ``conf/agent/fuzzy_rules.yaml``; the precomputed variant in
+the rule tables in ``conf/fuzzy/rules.yaml``; the precomputed variant in
 :mod:`agents.fuzzy.table`.
 """
 

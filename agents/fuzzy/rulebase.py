@@ -1,4 +1,4 @@
-"""The fuzzy rule base, read from ``conf/agent/fuzzy_rules.yaml`` into flat arrays for the kernel.
+"""The fuzzy rule base, read from ``conf/fuzzy/rules.yaml`` into flat arrays for the kernel.
 
 The YAML holds every membership vertex and every rule in the paper's convention (cm, degrees,
 negative = left); this module only validates it and lays it out as numpy arrays, so the
@@ -85,7 +85,7 @@ class RuleBase:
     def from_yaml(
         cls, table: str = "graded", combine: str = "nearest_side", vz: str = "VS"
     ) -> RuleBase:
-        """Load ``conf/agent/fuzzy_rules.yaml`` and select a table, combine mode and VZ reading."""
+        """Load ``conf/fuzzy/rules.yaml`` and select a table, combine mode and VZ reading."""
         return _load(table, combine, vz)
 
     @classmethod
@@ -146,8 +146,8 @@ class RuleBase:
 
 
 def read_spec() -> dict[str, Any]:
-    """The parsed ``conf/agent/fuzzy_rules.yaml``."""
-    path = resources.files("conf") / "agent" / "fuzzy_rules.yaml"
+    """The parsed ``conf/fuzzy/rules.yaml``."""
+    path = resources.files("conf") / "fuzzy" / "rules.yaml"
     return yaml.safe_load(path.read_text())
 
 

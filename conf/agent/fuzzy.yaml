@@ -5,7 +5,7 @@ defaults:
   - _self_
 _target_: agents.fuzzy.controller.FuzzyController
 label: fuzzy                     # the agent's name in result tables
-table: graded                    # rule table in conf/agent/fuzzy_rules.yaml: graded | amended | mirrored | printed
+table: graded                    # rule table in conf/fuzzy/rules.yaml: graded | amended | mirrored | printed
 combine: nearest_side            # nearest_side (the nearer side's table) | all_rules (one 18-rule FIS)
 vz: VS                           # how to read the printed table's "VZ": VS (slowest set) | stop
 inference: exact                 # exact (compiled Mamdani) | table (the paper's precomputed response table)

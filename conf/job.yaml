@@ -1,0 +1,25 @@
+# One condition of the study: the environment, the robot, its sonar, the scenario and the agent,
+# run for `seeds` episodes in one process (experiments/job.py). The primary configs sweep.yaml,
+# run.yaml and reproduce.yaml start from this one; every key here can be set on their command
+# lines (e.g. `obstacles=30`, `agent=basic`, `sonar=noisy`, `sonar.noise_std_m=0.01`).
+defaults:
+  - env: default                 # episode length, stepping, arrival tolerance (conf/env)
+  - robot: sur                   # the SUR's hydrodynamics and jets (conf/robot)
+  - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
+  - scenario: random             # front | side | random | multi (conf/scenario)
+  - agent: fuzzy                 # fuzzy | basic | apf | random | external (conf/agent)
+  - _self_
+
+env:
+  max_time_s: null               # episode time limit (s); null = the scenario's own if it has one,
+                                 # else conf/env/default.yaml's
+
+seeds: 30                        # episodes of the condition (count)
+seed_offset: 0                   # episode k uses seed seed_offset + k
+
+# Overrides of the scenario's own values; null keeps the scenario's.
+obstacles: null                  # static obstacles: a count drawn at random, or a list of shapes
+obstacle_speed: null             # speed of the moving obstacles (m/s)
+robots: null                     # number of robots (count; scenario=multi)
+target: null                     # the robot's target [x, y] (m, tank frame)
+start: null                      # the robot's start [x, y] (m, tank frame)

@@ -1,0 +1,182 @@
+"""Hydra callbacks: the ``latest`` link, and the tables written when a sweep ends.
+
+``Aggregate`` runs in the sweep's main process. When the multirun starts it writes the progress
+file's header; when it ends it gathers every job folder of the sweep (jobs that finished, now
+or in an earlier run into the same folder, and jobs that failed) and writes, into the sweep
+folder, ``episodes.csv`` (all rows), ``summary``, ``comparison`` (each as .csv, .md, .tex),
+``verdict.txt`` and the figures, and prints the summary, the verdicts and the failed jobs.
+Hydra 1.3 turns an exception in a callback into a warning, so the exit status of a sweep with
+failed jobs is set by the entry point from ``failures()``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import os
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig, OmegaConf
+
+from experiments import job, progress, tables
+from experiments.cli import grid
+from experiments.episode import load_episodes
+
+log = logging.getLogger(__name__)
+
+SHOWN = ("n", "success_rate", "time_s_mean", "path_length_m_mean", "min_clearance_m_mean")
+"""Summary columns printed to the terminal, after the condition keys and agent."""
+
+_failed_sweeps: list[Path] = []
+
+
+def failures() -> list[Path]:
+    """Sweep folders of this process whose aggregate found a failed or missing job."""
+    return list(_failed_sweeps)
+
+
+def point_link(link: Path, target: Path) -> None:
+    """Make ``link`` a symlink to ``target`` (relative when they share a parent), atomically."""
+    link.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        value = os.path.relpath(target, link.parent)
+    except ValueError:  # another drive (Windows)
+        value = str(target)
+    tmp = link.with_name(f".{link.name}.{os.getpid()}")
+    tmp.unlink(missing_ok=True)
+    tmp.symlink_to(value, target_is_directory=True)
+    os.replace(tmp, link)
+
+
+class LatestLink(Callback):
+    """Points ``link`` (``<results root>/latest``) at the folder of the run or sweep starting."""
+
+    def __init__(self, link: str) -> None:
+        self.link = Path(link)
+
+    def on_run_start(self, config: DictConfig, **kwargs: Any) -> None:
+        point_link(self.link, Path(config.hydra.run.dir).absolute())
+
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        point_link(self.link, Path(config.hydra.sweep.dir).absolute())
+
+
+@dataclasses.dataclass
+class Outcome:
+    """What the aggregate found: the tables, the failed jobs (name -> error), the verdicts."""
+
+    episodes: pd.DataFrame
+    summary: pd.DataFrame
+    comparison: pd.DataFrame
+    failed: dict[str, str]
+    verdicts: list[str]
+
+
+def job_folders(sweep_dir: Path) -> list[Path]:
+    """Every job folder of a sweep: those Hydra gave a ``.hydra`` folder, in sorted order."""
+    return sorted(p.parent for p in sweep_dir.rglob(".hydra") if p.parent != sweep_dir)
+
+
+def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, str]]:
+    """The sweep's rows (with a ``job`` column, the job folder's path in the sweep), scenes and
+    trajectories by ``"<job>/<agent>/<seed>"``, and the jobs that failed or never finished."""
+    frames, scenes, failed = [], {}, {}
+    for folder in job_folders(sweep_dir):
+        name = folder.relative_to(sweep_dir).as_posix()
+        if (folder / job.DONE).is_file() and (folder / job.EPISODES).is_file():
+            frames.append(pd.read_csv(folder / job.EPISODES).assign(job=name))
+            stored = load_episodes(folder / job.TRAJECTORIES)
+            scenes.update({f"{name}/{key}": value for key, value in stored.items()})
+        elif (folder / job.FAILED).is_file():
+            failed[name] = json.loads((folder / job.FAILED).read_text())["error"]
+        else:
+            failed[name] = "did not finish (no episodes.csv, no failed.json)"
+    episodes = job.sort_rows(pd.concat(frames, ignore_index=True)) if frames else pd.DataFrame()
+    return episodes, scenes, failed
+
+
+def write_table(frame: pd.DataFrame, stem: Path) -> None:
+    """``frame`` as ``<stem>.csv``, ``.md`` and ``.tex``."""
+    job.write_csv(frame, stem.with_suffix(".csv"))
+    stem.with_suffix(".md").write_text(tables.to_markdown(frame))
+    stem.with_suffix(".tex").write_text(tables.to_latex(frame))
+
+
+def figures(folder: Path, episodes: pd.DataFrame, summary: pd.DataFrame, scenes) -> None:
+    """The figures of ``experiments.figures`` in ``folder/figures``; a warning if they fail."""
+    try:
+        from experiments.figures import make_figures
+
+        make_figures(folder, episodes, summary, scenes)
+    except Exception as error:  # a figure must never cost the tables
+        log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
+
+
+def aggregate(sweep_dir: Path, reference: str = "fuzzy") -> Outcome:
+    """Gather the sweep's job folders and write its tables and figures into ``sweep_dir``."""
+    episodes, scenes, failed = collect(sweep_dir)
+    summary = comparison = pd.DataFrame()
+    verdicts: list[str] = []
+    if not episodes.empty:
+        rows = episodes.drop(columns="job")
+        job.write_csv(rows, sweep_dir / job.EPISODES)
+        summary = tables.summary(rows)
+        comparison = tables.comparison(rows, reference=reference)
+        verdicts = tables.verdict(comparison)
+        write_table(summary, sweep_dir / "summary")
+        write_table(comparison, sweep_dir / "comparison")
+        (sweep_dir / "verdict.txt").write_text("".join(f"{line}\n" for line in verdicts))
+        figures(sweep_dir, episodes, summary, scenes)
+    marker = sweep_dir / job.FAILED
+    if failed:
+        job.write_json(failed, marker)
+    else:
+        marker.unlink(missing_ok=True)
+    return Outcome(episodes, summary, comparison, failed, verdicts)
+
+
+def report(outcome: Outcome, sweep_dir: Path) -> str:
+    """What the terminal shows when a sweep ends: summary, verdicts, failures, where it went."""
+    lines = []
+    if not outcome.summary.empty:
+        keys = tables.condition_keys(outcome.summary)
+        shown = [c for c in (*keys, "agent", *SHOWN) if c in outcome.summary.columns]
+        lines += ["", tables.to_markdown(outcome.summary[shown])]
+        lines += [*outcome.verdicts, ""]
+    for name, error in outcome.failed.items():
+        lines.append(f"FAILED {name}: {error}")
+    done = outcome.episodes["job"].nunique() if not outcome.episodes.empty else 0
+    lines.append(f"{done} jobs finished, {len(outcome.failed)} failed; results in {sweep_dir}")
+    return "\n".join(lines)
+
+
+class Aggregate(Callback):
+    """Writes and prints the sweep's tables when the multirun ends (see the module's doc)."""
+
+    def __init__(self, reference: str = "fuzzy") -> None:
+        self.reference = reference
+
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        params = OmegaConf.to_container(config.hydra.sweeper.params or {})
+        overrides = list(config.hydra.overrides.task)
+        progress.start(Path(config.hydra.sweep.dir), len(grid(params, overrides)))
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        sweep_dir = Path(config.hydra.sweep.dir)
+        try:
+            outcome = self.finish(sweep_dir)
+        except Exception:
+            _failed_sweeps.append(sweep_dir)
+            raise
+        if outcome.failed:
+            _failed_sweeps.append(sweep_dir)
+
+    def finish(self, sweep_dir: Path) -> Outcome:
+        """Aggregate the sweep and print its report; what it found."""
+        outcome = aggregate(sweep_dir, self.reference)
+        print(report(outcome, sweep_dir), flush=True)
+        return outcome

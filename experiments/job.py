@@ -1,0 +1,228 @@
+"""One condition of the study: its episodes, run in one process, as rows of a CSV file.
+
+A job takes its composed config (``conf/job.yaml``: env, robot, sonar, scenario, agent and the
+top-level overrides), builds the environment and one controller per robot, and runs
+``seeds`` episodes with seeds ``seed_offset + k``. Each robot-episode is one row: the condition
+keys as measured in the world (``CONDITION``), then ``agent`` (its label), ``seed``, ``robot``
+and the metric columns of ``experiments.metrics``.
+
+The scenario reaches the environment as Hydra composed it (``conf/scenario/<name>.yaml`` with
+any ``scenario.<key>=`` override) under its name from ``hydra.runtime.choices.scenario``; the
+top-level ``obstacles``, ``obstacle_speed``, ``robots``, ``target`` and ``start`` override it
+when not null. ``robot`` and ``sonar`` go as composed dicts, ``env`` as keyword arguments.
+
+In a sweep, ``run_job`` writes a job's folder: ``trajectories.npz``, ``episodes.csv`` and last
+``job.json`` (a fingerprint of the config), each through a temporary file and ``os.replace``,
+so that a job that was cut off leaves nothing that looks finished. A job whose folder already
+holds its finished output for the same config is skipped, which lets a sweep resume. A job that
+fails records ``failed.json`` and returns instead of raising: Hydra skips the end-of-sweep
+callback if any job raises.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import logging
+import os
+import time
+import traceback
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from omegaconf import DictConfig, OmegaConf
+
+import agents
+import sandbox
+from experiments.episode import Episode, run_episode, save_episodes
+from experiments.tables import DEFAULT_KEYS, IDENTITY
+from sandbox.params import ConfigError
+from sandbox.scenarios import OVERRIDES
+
+log = logging.getLogger(__name__)
+
+CONDITION = DEFAULT_KEYS
+"""Condition columns: scenario name, static obstacle count, obstacle speed (m/s; 0 without
+movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked."""
+
+FLOAT_FORMAT = "%.9g"
+"""Every real number in a CSV file: nine significant digits, enough to read back the same text."""
+
+EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.json", "failed.json"
+"""A job folder's files."""
+
+
+def make_env(cfg: DictConfig, scenario: str, render_mode: str | None = None):
+    """The condition's environment: the composed scenario under its name ``scenario`` with the
+    top-level overrides, robot, sonar and episode settings; a null value keeps the default."""
+    plain = OmegaConf.to_container(cfg, resolve=True)
+    episode = {key: value for key, value in plain["env"].items() if value is not None}
+    return sandbox.parallel_env(
+        scenario={**plain["scenario"], "name": scenario},
+        **{key: plain[key] for key in OVERRIDES},
+        robot=plain["robot"],
+        sonar=plain["sonar"],
+        render_mode=render_mode,
+        **episode,
+    )
+
+
+def make_controllers(cfg: DictConfig, robots: int) -> list:
+    """One controller per robot from the composed ``agent`` config. A controller that takes
+    ``robot`` or ``sonar`` gets the condition's composed models, so that its tuning follows
+    a ``robot.*`` or ``sonar.*`` override."""
+    agent = OmegaConf.to_container(cfg.agent, resolve=True)
+    for model in ("robot", "sonar"):
+        if model in agent:
+            agent[model] = OmegaConf.to_container(cfg[model], resolve=True)
+    return [agents.instantiate(agent) for _ in range(robots)]
+
+
+def _seeds(cfg: DictConfig) -> range:
+    """The episode seeds, after checking ``seeds`` and ``seed_offset`` are whole numbers."""
+    for key, low in (("seeds", 1), ("seed_offset", 0)):
+        value = cfg[key]
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise ConfigError(f"{key}={value!r} must be a whole number >= {low}")
+    return range(cfg.seed_offset, cfg.seed_offset + cfg.seeds)
+
+
+def check(cfg: DictConfig, scenario: str) -> None:
+    """Raise ``ConfigError`` now for what would make the job fail at its start: seeds, the
+    scenario and its overrides (one trial layout is drawn), the robot, sonar and agent."""
+    _seeds(cfg)
+    env = make_env(cfg, scenario)
+    make_controllers(cfg, 1)
+    env.close()
+
+
+def condition(env) -> dict[str, Any]:
+    """The condition columns of the episode ``env`` has just run."""
+    world = env.world
+    speed = float(env.scenario.get("obstacle_speed") or 0.0) if world.movers else 0.0
+    return {
+        "scenario": env.scenario["name"],
+        "obstacles": len(world.spec.obstacles),
+        "obstacle_speed": speed,
+        "robots": len(env.possible_agents),
+        "noise": float(env.sonar_params.noise_std_m),
+    }
+
+
+def run_episodes(
+    cfg: DictConfig,
+    scenario: str,
+    frames: list | None = None,
+    on_episode: Callable[[int, int], None] | None = None,
+) -> tuple[pd.DataFrame, list[Episode]]:
+    """Run the condition's episodes; its rows (sorted) and its episodes in seed order.
+
+    With ``frames`` (a list) the first episode's rendered frames are appended to it.
+    ``on_episode(done, total)`` is called after each episode.
+    """
+    seeds = _seeds(cfg)
+    env = make_env(cfg, scenario, render_mode="rgb_array" if frames is not None else None)
+    controllers = make_controllers(cfg, len(env.possible_agents))
+    rows, episodes = [], []
+    for k, seed in enumerate(seeds):
+        episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
+        head = {**condition(env), "agent": cfg.agent.label}
+        rows += [{**head, **row} for row in episode.rows]
+        episodes.append(episode)
+        if on_episode is not None:
+            on_episode(k + 1, len(seeds))
+    env.close()
+    return sort_rows(pd.DataFrame(rows)), episodes
+
+
+def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
+    """Rows in condition, agent, seed, robot order: the same table whatever ran it, and when."""
+    return frame.sort_values([*CONDITION, *IDENTITY], kind="stable", ignore_index=True)
+
+
+def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
+    """``write(temporary path)`` next to ``path``, then rename it to ``path`` in one step."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_csv(frame: pd.DataFrame, path: Path) -> None:
+    """``frame`` as CSV, without its index, reals in ``FLOAT_FORMAT``, atomically."""
+    write_atomic(path, lambda tmp: frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
+
+
+def write_json(data: dict, path: Path) -> None:
+    """``data`` as indented JSON, atomically."""
+    write_atomic(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2, sort_keys=True)))
+
+
+def fingerprint(cfg: DictConfig, scenario: str) -> str:
+    """A hash of everything that decides the job's rows: the resolved config and scenario name."""
+    plain = OmegaConf.to_container(cfg, resolve=True)
+    plain.pop("hydra", None)
+    text = json.dumps({"config": plain, "scenario": scenario}, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def finished(folder: Path, key: str) -> bool:
+    """Whether ``folder`` holds a finished job of fingerprint ``key``."""
+    done = folder / DONE
+    if not (done.is_file() and (folder / EPISODES).is_file() and (folder / TRAJECTORIES).is_file()):
+        return False
+    return json.loads(done.read_text()).get("fingerprint") == key
+
+
+@dataclasses.dataclass(frozen=True)
+class JobResult:
+    """How a job ended: ``status`` is done, skipped (finished before) or failed."""
+
+    name: str
+    status: str
+    episodes: int
+    seconds: float
+
+
+def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResult:
+    """Run the condition into ``folder`` unless it is finished there; never raises.
+
+    ``name`` (the folder's path in the sweep) prefixes every log line.
+    """
+    key = fingerprint(cfg, scenario)
+    if finished(folder, key):
+        log.info("%s: finished before, skipped", name)
+        return JobResult(name, "skipped", 0, 0.0)
+    folder.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    every = max(1, cfg.seeds // 5) if isinstance(cfg.seeds, int) else 1
+
+    def progress(done: int, total: int) -> None:
+        if done % every == 0 or done == total:
+            rate = done / (time.perf_counter() - start)
+            eta = (total - done) / rate
+            log.info("%s: episode %d/%d, %.1f ep/s, ETA %.0f s", name, done, total, rate, eta)
+
+    try:
+        frame, episodes = run_episodes(cfg, scenario, on_episode=progress)
+        keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
+        write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))
+        write_csv(frame, folder / EPISODES)
+        seconds = time.perf_counter() - start
+        done = {"fingerprint": key, "episodes": len(episodes), "seconds": seconds}
+        write_json(done, folder / DONE)
+        (folder / FAILED).unlink(missing_ok=True)
+        return JobResult(name, "done", len(episodes), seconds)
+    except Exception as error:  # a job must not raise, or Hydra drops the aggregate
+        message = f"{type(error).__name__}: {(str(error).strip().splitlines() or [''])[0]}"
+        log.error("%s: failed: %s", name, message)
+        for stale in (DONE, EPISODES, TRAJECTORIES):
+            (folder / stale).unlink(missing_ok=True)
+        record = {"job": name, "error": message, "traceback": traceback.format_exc()}
+        write_json(record, folder / FAILED)
+        return JobResult(name, "failed", 0, time.perf_counter() - start)

@@ -1,0 +1,105 @@
+"""``python -m experiments.run scenario=front agent=fuzzy``: one condition, its metrics printed.
+
+The same job as one point of a sweep (``experiments.job``), run in this process with Hydra's
+single-run mode (``conf/run.yaml``), so every key of ``conf/job.yaml`` can be set on the command
+line. It writes ``episodes.csv`` and ``summary.csv`` (and ``.md``) into
+``results/run/<timestamp>_<pid>/`` and prints each metric's mean with its 95 % CI. With
+``render=gif`` (or ``mp4``) the first episode is also saved as an animation, and the figures of
+``experiments.figures`` (trajectories, path and time, cross-track) go to ``figures/``. Bad
+input ends with one line and exit status 2.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import hydra
+import pandas as pd
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig
+
+from experiments import callbacks, cli, job, tables
+from experiments.metrics import REACHED_ONLY
+from sandbox.params import ConfigError
+from sandbox.record import check_path, save_animation
+
+log = logging.getLogger(__name__)
+
+cli.register_resolvers()
+
+RENDER = (None, "gif", "mp4")
+"""Values of ``render``."""
+
+
+def animation_path(cfg: DictConfig, folder: Path) -> Path | None:
+    """Where the first episode's animation goes, checked before anything runs; None without
+    ``render``."""
+    if cfg.render not in RENDER:
+        raise ConfigError(f"render={cfg.render!r} must be one of {list(RENDER)}")
+    if cfg.render is None:
+        return None
+    try:
+        return check_path(folder / f"episode.{cfg.render}")
+    except (ValueError, ImportError) as error:
+        raise ConfigError(f"render={cfg.render}: {error}") from None
+
+
+def metrics_table(summary: pd.DataFrame) -> pd.DataFrame:
+    """A one-condition summary as rows of metric, mean (or rate), 95 % CI and count."""
+    row = summary.iloc[0]
+    lines = []
+    for column in summary.columns:
+        metric, suffix = column[:-5], column[-5:]
+        if suffix not in ("_rate", "_mean"):
+            continue
+        n = row["n_reached"] if metric in REACHED_ONLY and suffix == "_mean" else row["n"]
+        lines.append(
+            {
+                "metric": metric,
+                "mean": row[column],
+                "ci_low": row[f"{metric}_ci_low"],
+                "ci_high": row[f"{metric}_ci_high"],
+                "n": int(n),
+            }
+        )
+    return pd.DataFrame(lines)
+
+
+@hydra.main(version_base="1.3", config_path="pkg://conf", config_name="run")
+def run(cfg: DictConfig) -> None:
+    """The Hydra task: ``run_condition``, its bad-input errors left for ``cli.main``."""
+    with cli.deferred_errors():
+        run_condition(cfg)
+
+
+def run_condition(cfg: DictConfig) -> None:
+    """Run the condition, write its tables (and animation, figures) and print its metrics."""
+    hc = HydraConfig.get()
+    folder, scenario = Path(hc.runtime.output_dir), hc.runtime.choices.scenario
+    animation = animation_path(cfg, folder)
+    frames = [] if animation else None
+
+    def progress(done: int, total: int) -> None:
+        log.info("episode %d/%d", done, total)
+
+    rows, episodes = job.run_episodes(cfg, scenario, frames=frames, on_episode=progress)
+    job.write_csv(rows, folder / job.EPISODES)
+    summary = tables.summary(rows)
+    job.write_csv(summary, folder / "summary.csv")
+    (folder / "summary.md").write_text(tables.to_markdown(summary))
+    keys = [*tables.condition_keys(rows), "agent"]
+    head = ", ".join(f"{key}={rows[key].iloc[0]}" for key in keys)
+    print(f"\n{head}: {len(episodes)} episodes\n\n{tables.to_markdown(metrics_table(summary))}")
+    if animation:
+        save_animation(frames, animation)
+        data = {
+            f"run/{cfg.agent.label}/{e.rows[0]['seed']}": (e.scene, e.trajectories)
+            for e in episodes
+        }
+        callbacks.figures(folder, rows.assign(job="run"), summary, data)
+    print(f"results in {folder}")
+
+
+if __name__ == "__main__":
+    cli.main(run)

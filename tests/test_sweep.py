@@ -1,0 +1,167 @@
+"""The sweep entry point end to end: tables, resume, fault isolation, determinism.
+
+Sweeps are tiny (2 seeds of 20 s episodes) and run as subprocesses in a temporary folder, as a
+user would run them, so the config tree must be found from outside the repository.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from experiments import progress, tables
+from experiments.job import CONDITION
+from experiments.metrics import Trajectory, episode_metrics
+from experiments.tables import IDENTITY
+
+TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
+JOBS = ("agent=basic,env.max_time_s=20", "agent=fuzzy,env.max_time_s=20")
+
+BOOM = '''
+class Boom:
+    """A controller that fails when its episode starts."""
+
+    def __init__(self, **kwargs):
+        pass
+
+    def reset(self, seed=None):
+        raise RuntimeError("boom in reset")
+
+    def act(self, observation):
+        return [0.0, 0.0]
+'''
+
+
+def metric_columns() -> list[str]:
+    """The metric columns of an episode row, in order."""
+    traj = Trajectory([0.0, 0.1], [0.0, 0.1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0])
+    row = episode_metrics(
+        traj, (0, 0), (1, 0), reached=True, collisions=0, min_clearance_m=1.0, energy_j=0.0,
+        max_time_s=1.0,
+    )  # fmt: skip
+    return list(row)
+
+
+def sweep(cwd: Path, *args: str, module: str = "experiments.sweep", **env: str):
+    """Run a sweep in ``cwd`` as a user would; the finished process."""
+    return subprocess.run(
+        [sys.executable, "-m", module, *args],
+        cwd=cwd,
+        env={**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", **env},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess]:
+    """One tiny fuzzy-and-basic sweep, its folder under ./results and the process."""
+    cwd = tmp_path_factory.mktemp("sweep")
+    done = sweep(cwd, *TINY)
+    assert done.returncode == 0, done.stderr
+    (folder,) = (cwd / "results" / "sweep").iterdir()
+    return folder, done
+
+
+def test_sweep_writes_every_table_with_the_documented_columns(swept):
+    folder, _ = swept
+    for stem in ("summary", "comparison"):
+        for suffix in (".csv", ".md", ".tex"):
+            assert (folder / f"{stem}{suffix}").stat().st_size > 0
+    episodes = pd.read_csv(folder / "episodes.csv")
+    assert list(episodes.columns) == [*CONDITION, *IDENTITY, *metric_columns()]
+    assert len(episodes) == 2 * 2  # two agents, two seeds, one robot
+    assert sorted(episodes["agent"].unique()) == ["basic", "fuzzy"]
+    assert episodes["seed"].tolist() == [0, 1, 0, 1]
+    assert set(episodes["scenario"]) == {"random"}
+    summary = pd.read_csv(folder / "summary.csv")
+    assert list(summary.columns[:7]) == [*CONDITION, "agent", "n"]
+    assert "path_length_m_ci_high" in summary.columns
+    comparison = pd.read_csv(folder / "comparison.csv")
+    assert set(comparison["agent"]) == {"basic"} and set(comparison["reference"]) == {"fuzzy"}
+    assert (folder / "verdict.txt").read_text().count("\n") == 1
+
+
+def test_every_job_folder_keeps_its_resolved_config(swept):
+    folder, _ = swept
+    for name in JOBS:
+        assert (folder / name / ".hydra" / "config.yaml").is_file()
+        assert json.loads((folder / name / "job.json").read_text())["episodes"] == 2
+
+
+def test_latest_points_at_the_newest_sweep(swept):
+    folder, _ = swept
+    assert (folder.parent.parent / "latest").resolve() == folder.resolve()
+
+
+def test_summary_numbers_match_a_recomputation_from_episodes_csv(swept):
+    folder, _ = swept
+    written = pd.read_csv(folder / "summary.csv")
+    again = tables.summary(pd.read_csv(folder / "episodes.csv"))
+    assert list(written.columns) == list(again.columns)
+    numbers = again.select_dtypes("number").columns
+    np.testing.assert_allclose(written[numbers], again[numbers], rtol=1e-8, equal_nan=True)
+
+
+def test_the_callback_runs_once_per_multirun(swept):
+    _, done = swept
+    assert done.stdout.count("jobs finished") == 1
+    assert done.stdout.count("| scenario |") == 1
+
+
+def test_jobs_log_their_progress_against_the_sweep_total(swept):
+    folder, done = swept
+    assert "job 1/2 " in done.stdout and "job 2/2 " in done.stdout
+    lines = (folder / progress.FILE).read_text().splitlines()
+    assert json.loads(lines[0])["jobs"] == 2 and len(lines) == 3
+
+
+def test_rerun_skips_finished_jobs_and_recomputes_a_deleted_one(swept, tmp_path):
+    folder, _ = swept
+    before = (folder / "episodes.csv").read_bytes()
+    (folder / JOBS[0] / "episodes.csv").unlink()
+    again = sweep(tmp_path, *TINY, f"hydra.sweep.dir={folder}")
+    assert again.returncode == 0, again.stderr
+    assert f"{JOBS[1]}: finished before, skipped" in again.stdout
+    assert f"{JOBS[0]} done: 2 episodes" in again.stdout
+    assert (folder / "episodes.csv").read_bytes() == before
+
+
+def test_a_failing_job_is_listed_the_others_aggregated_and_the_exit_status_is_1(tmp_path):
+    (tmp_path / "boom.py").write_text(BOOM)
+    targets = "agent._target_=agents.basic.BasicController,boom.Boom"
+    done = sweep(tmp_path, *TINY, "agent=basic", targets, PYTHONPATH=str(tmp_path))
+    assert done.returncode == 1, done.stderr
+    (folder,) = (tmp_path / "results" / "sweep").iterdir()
+    failed = json.loads((folder / "failed.json").read_text())
+    assert list(failed.values()) == ["RuntimeError: boom in reset"]
+    assert "FAILED" in done.stdout and "boom in reset" in done.stdout
+    assert len(pd.read_csv(folder / "episodes.csv")) == 2  # the other job's rows
+    (broken,) = failed
+    assert "Traceback" in json.loads((folder / broken / "failed.json").read_text())["traceback"]
+
+
+@pytest.mark.slow
+def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_path):
+    launchers = {
+        "basic": ["hydra/launcher=basic"],
+        "joblib1": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=1"],
+        "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
+        "submitit": ["hydra/launcher=submitit_local"],
+    }
+    outputs = {}
+    for name, launcher in launchers.items():
+        args = ["seeds=2", "env.max_time_s=20", "obstacles=20,30", *launcher]
+        done = sweep(tmp_path, *args, f"hydra.sweep.dir={name}")
+        assert done.returncode == 0, done.stderr
+        outputs[name] = (tmp_path / name / "episodes.csv").read_bytes()
+    assert len(set(outputs.values())) == 1
+    assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
