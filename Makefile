@@ -9,7 +9,7 @@ DEV_STAMP := $(VENV)/.installed-dev
 export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
 
-.PHONY: sweep test lint format bench install install-dev clean
+.PHONY: sweep test lint bench readme install install-dev clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -39,8 +39,22 @@ lint: $(DEV_STAMP)
 	$(PY) -m ruff format .
 
 bench: $(DEV_STAMP)
-	$(PY) -m pip install --quiet -e ".[bench]"
+	$(PY) -m pip install --quiet -e ".[dev,bench]"
 	$(PY) benchmarks/world_step.py
+	$(PY) benchmarks/env_step.py
+	$(PY) benchmarks/agents.py
+
+# The tables and figures the README shows, regenerated from real runs.
+readme: $(STAMP)
+	$(PY) -m experiments.sweep obstacles=20,30
+	cp results/latest/comparison.md results/readme/sweep_comparison.md
+	cp results/latest/figures/sweep_obstacles.png results/readme/
+	$(PY) -m experiments.reproduce
+	cp results/latest/report.md results/readme/reproduction_report.md
+	cp results/latest/figures/trajectories_front_*.png results/readme/trajectories_front.png
+	cp results/latest/figures/path_time.png results/readme/
+	$(PY) examples/04_scenario_pictures.py results/readme
+	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -139,13 +139,16 @@ def condition_label(keys: Sequence[str], values: Sequence) -> str:
 
 
 def _conditions(frame: pd.DataFrame) -> Iterator[tuple[str, pd.DataFrame]]:
-    """``frame``'s conditions in sorted order, each with its label."""
+    """``frame``'s conditions in sorted order, each with its label, which names the scenario
+    and only the keys that vary across ``frame`` (a key held fixed would only lengthen it)."""
     keys = condition_keys(frame)
     if not keys:
         yield condition_label([], []), frame
         return
+    shown = [k for k in keys if k == "scenario" or frame[k].nunique(dropna=False) > 1]
     for values, group in frame.groupby(keys, dropna=False, sort=True):
-        yield condition_label(keys, values), group
+        named = [v for k, v in zip(keys, values, strict=True) if k in shown]
+        yield condition_label(shown, named), group
 
 
 def same_layout(scenes: Sequence[Scene], tol_m: float = LAYOUT_TOLERANCE_M) -> bool:

@@ -58,7 +58,7 @@ def plot_surfaces(path: str, side: str = "left", vz: str = "VS") -> None:
                 ax.set_title(f"{table} / {combine}", fontsize=9)
     fig.suptitle(f"Obstacle on the {side}; paper convention (negative = left); VZ read as {vz}")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=72)
 
 
 def print_table_errors(vz: str = "VS", n_random: int = 100_000) -> None:
