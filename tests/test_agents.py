@@ -157,3 +157,12 @@ def test_paper_methods_reach_the_target_without_contact_in_the_paper_scenarios(s
 def test_fuzzy_reaches_most_random_targets_among_20_obstacles():
     outcomes = reach_without_contact("random", "fuzzy", range(10), obstacles=20)
     assert sum(outcomes) > len(outcomes) / 2
+
+
+def test_the_scenario_pictures_example_writes_one_picture_per_scenario(tmp_path):
+    script = ROOT / "examples" / "04_scenario_pictures.py"
+    subprocess.run(
+        [sys.executable, str(script), str(tmp_path)], check=True, capture_output=True, timeout=180
+    )
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == [f"scenario_{s}.png" for s in ("front", "multi", "random", "side")]
