@@ -43,6 +43,7 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/world_step.py
 	$(PY) benchmarks/env_step.py
 	$(PY) benchmarks/agents.py
+	$(PY) benchmarks/fuzzy_speed.py
 
 # The tables and figures the README shows, regenerated from real runs.
 readme: $(STAMP)
@@ -53,6 +54,9 @@ readme: $(STAMP)
 	cp results/latest/report.md results/readme/reproduction_report.md
 	cp results/latest/figures/trajectories_front_*.png results/readme/trajectories_front.png
 	cp results/latest/figures/path_time.png results/readme/
+	$(PY) -m experiments.sweep experiment=speeds
+	cp results/latest/verdict.txt results/readme/speeds_verdict.txt
+	cp results/latest/figures/sweep_obstacle_speed.png results/readme/
 	$(PY) examples/04_scenario_pictures.py results/readme
 	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
 

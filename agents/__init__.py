@@ -41,8 +41,9 @@ def instantiate(cfg: dict[str, Any]) -> Any:
     try:
         controller = hydra_instantiate(kwargs, _convert_="all")
     except InstantiationException as err:
-        first = str(err).strip().splitlines()[0]
-        raise ConfigError(f"agent._target_={target}: {first}") from None
+        cause = err.__cause__ or err
+        lines = [line for line in str(cause).strip().splitlines() if line.strip()]
+        raise ConfigError(f"agent._target_={target}: {lines[-1] if lines else cause!r}") from None
     for method in ("reset", "act"):
         if not callable(getattr(controller, method, None)):
             raise ConfigError(f"agent._target_={target} has no {method}() method")

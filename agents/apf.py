@@ -15,7 +15,7 @@ import numpy as np
 
 from agents.guidance import GuidanceController
 from sandbox import contract
-from sandbox.params import sonar_params
+from sandbox.params import sonar_from
 
 
 class PotentialFieldController(GuidanceController):
@@ -28,12 +28,12 @@ class PotentialFieldController(GuidanceController):
         repulsion: float,
         influence_m: float,
         cruise_speed: float,
-        robot: str = "sur",
-        sonar: str = "us1000",
+        robot: str | dict = "sur",
+        sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
     ):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
-        mounts = np.radians(sonar_params(sonar).mount_deg)
+        mounts = np.radians(sonar_from(sonar).mount_deg)
         self.beam_dirs = np.stack([np.cos(mounts), np.sin(mounts)], axis=1)
         self.attraction, self.repulsion = attraction, repulsion
         self.influence, self.cruise_speed = influence_m, cruise_speed

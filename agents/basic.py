@@ -35,12 +35,12 @@ class BasicController(GuidanceController):
         avoid_turn_deg: float,
         avoid_speed: float,
         cruise_speed: float,
-        robot: str = "sur",
-        sonar: str = "us1000",
+        robot: str | dict = "sur",
+        sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
     ):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
-        hull = self.hull_radius
+        hull = self.hull_radius_m
         self.front_m = turning_radius_m + hull + lag_m  # Eq. 13
         self.side_m = turning_radius_m * (1 - math.cos(math.radians(side_turn_deg))) + hull + lag_m
         self.avoid_turn = math.radians(avoid_turn_deg)

@@ -19,10 +19,12 @@ class GuidanceController(Controller):
     echo" (config names, dicts of overrides, or composed configs); the experiment entry points
     pass the condition's own, so ``robot.jet_thrust_n=0.2`` retunes the pilot too.
 
-    With ``ignore_beyond_target`` (our amendment; the paper is silent), an echo from farther
-    away than the target itself (hull-to-echo range plus the hull radius beyond the target
-    distance) is read as no echo: a wall behind the target is not in the way, and without this
-    a robot whose target lies 5 cm from a wall, as in the paper's tank, is turned away from it.
+    With ``ignore_beyond_target`` (our amendment; the paper is silent), an echo whose range
+    (from the hull) exceeds the distance from the robot's centre to its target is read as no
+    echo: whatever the beam's direction, that surface is more than a hull radius beyond the
+    target, so a robot standing on the target does not touch it. A wall behind the target is
+    then not in the way; without this, a robot whose target lies 4.5 cm from a wall, as in the
+    paper's tank, is turned away from it and never arrives.
     """
 
     def __init__(
@@ -34,7 +36,7 @@ class GuidanceController(Controller):
     ):
         params = robot_from(robot)
         self.pilot = Pilot(params, **pilot)
-        self.hull_radius = params.radius_m
+        self.hull_radius_m = params.radius_m
         self.max_range = sonar_from(sonar).max_range_m
         self.ignore_beyond_target = ignore_beyond_target
 
@@ -43,7 +45,7 @@ class GuidanceController(Controller):
         readings = obs[contract.SONAR].tolist()
         if not self.ignore_beyond_target:
             return readings
-        reach = float(obs[contract.DISTANCE]) - self.hull_radius
+        reach = float(obs[contract.DISTANCE])
         return [self.max_range if d > reach else d for d in readings]
 
     def sonar_many(self, obs: np.ndarray) -> np.ndarray:
@@ -51,7 +53,7 @@ class GuidanceController(Controller):
         readings = np.asarray(obs[:, contract.SONAR], dtype=float)
         if not self.ignore_beyond_target:
             return readings
-        reach = obs[:, contract.DISTANCE, None] - self.hull_radius
+        reach = obs[:, contract.DISTANCE, None]
         return np.where(readings > reach, self.max_range, readings)
 
     def same_setup(self, other: GuidanceController) -> bool:
@@ -59,6 +61,6 @@ class GuidanceController(Controller):
         return (
             type(other) is type(self)
             and np.array_equal(other.pilot.constants, self.pilot.constants)
-            and (other.hull_radius, other.max_range, other.ignore_beyond_target)
-            == (self.hull_radius, self.max_range, self.ignore_beyond_target)
+            and (other.max_range, other.ignore_beyond_target)
+            == (self.max_range, self.ignore_beyond_target)
         )

@@ -32,7 +32,7 @@ def build(n_robots: int, seed: int = 0) -> World:
     pairs = [(r.start, r.target) for r in robots]
     spec = FieldSpec(count=30, size_range_m=(0.04, 0.08), keepout_m=0.3)
     field = random_field(spec, bounds, pairs, rng, 0.155)
-    mover = MoverSpec((0.3, 0.3), make_script("line", 0.2, heading_deg=40))
+    mover = MoverSpec((0.3, 0.3), make_script("line", 0.2, heading_deg=40), 0.155)
     return World(WorldSpec(bounds, robots, field, [mover]), robot_params(), sonar_params(), seed)
 
 

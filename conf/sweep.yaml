@@ -13,6 +13,7 @@ defaults:
 
 name: sweep                      # results/<name>/<timestamp>_<pid>/
 reference: fuzzy                 # agent label every other agent is compared against
+correction: holm                 # multiple-comparison correction across the sweep: holm | bh | none
 
 hydra:
   mode: MULTIRUN                 # a multirun without -m
@@ -23,3 +24,4 @@ hydra:
     aggregate:                   # the tables, figures and verdicts, when the multirun ends
       _target_: experiments.callbacks.Aggregate
       reference: ${reference}
+      correction: ${correction}

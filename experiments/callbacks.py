@@ -116,7 +116,7 @@ def figures(folder: Path, episodes: pd.DataFrame, summary: pd.DataFrame, scenes)
         log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
 
 
-def aggregate(sweep_dir: Path, reference: str = "fuzzy") -> Outcome:
+def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm") -> Outcome:
     """Gather the sweep's job folders and write its tables and figures into ``sweep_dir``."""
     episodes, scenes, failed = collect(sweep_dir)
     summary = comparison = pd.DataFrame()
@@ -125,7 +125,7 @@ def aggregate(sweep_dir: Path, reference: str = "fuzzy") -> Outcome:
         rows = episodes.drop(columns="job")
         job.write_csv(rows, sweep_dir / job.EPISODES)
         summary = tables.summary(rows)
-        comparison = tables.comparison(rows, reference=reference)
+        comparison = tables.comparison(rows, reference=reference, correction=correction)
         verdicts = tables.verdict(comparison)
         write_table(summary, sweep_dir / "summary")
         write_table(comparison, sweep_dir / "comparison")
@@ -157,8 +157,8 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
 class Aggregate(Callback):
     """Writes and prints the sweep's tables when the multirun ends (see the module's doc)."""
 
-    def __init__(self, reference: str = "fuzzy") -> None:
-        self.reference = reference
+    def __init__(self, reference: str = "fuzzy", correction: str = "holm") -> None:
+        self.reference, self.correction = reference, correction
 
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
         params = OmegaConf.to_container(config.hydra.sweeper.params or {})
@@ -177,6 +177,6 @@ class Aggregate(Callback):
 
     def finish(self, sweep_dir: Path) -> Outcome:
         """Aggregate the sweep and print its report; what it found."""
-        outcome = aggregate(sweep_dir, self.reference)
+        outcome = aggregate(sweep_dir, self.reference, self.correction)
         print(report(outcome, sweep_dir), flush=True)
         return outcome

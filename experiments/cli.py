@@ -162,4 +162,8 @@ def preflight(
                 check(cfg, choices)
             except ConfigError as error:
                 raise ConfigError(f"{one_line(error)} (job {' '.join(job)})") from None
+            except (ValueError, TypeError) as error:  # a value of the wrong kind, deep down
+                raise ConfigError(
+                    f"{type(error).__name__}: {one_line(error)} (job {' '.join(job)})"
+                ) from None
     return len(jobs or [])

@@ -28,7 +28,7 @@ import logging
 import os
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +38,7 @@ from omegaconf import DictConfig, OmegaConf
 import agents
 import sandbox
 from experiments.episode import Episode, run_episode, save_episodes
+from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
 from sandbox.params import ConfigError
 from sandbox.scenarios import OVERRIDES
@@ -46,7 +47,38 @@ log = logging.getLogger(__name__)
 
 CONDITION = DEFAULT_KEYS
 """Condition columns: scenario name, static obstacle count, obstacle speed (m/s; 0 without
-movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked."""
+movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked; then
+``variant``, the job's other overrides (``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``),
+so that conditions those keys tell apart are never pooled."""
+
+SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots"}
+"""Overrides the condition columns or the agent label already show."""
+
+NOT_CONDITIONS = {
+    "seeds",
+    "seed_offset",
+    "experiment",
+    "condition",
+    "name",
+    "reference",
+    "correction",
+    "render",
+}
+"""Overrides that say how to run or report a study, not which condition it is."""
+
+
+def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
+    """A job's command-line overrides as (the agent's own, e.g. ``table=printed``, and the
+    variant: the rest that no condition column shows), each sorted and comma-joined."""
+    agent, variant = [], []
+    for override in overrides:
+        key = override.split("=", 1)[0].lstrip("+~")
+        if key.startswith("agent."):
+            agent.append(override.lstrip("+~")[len("agent.") :])
+        elif key not in SHOWN | NOT_CONDITIONS and not key.startswith("hydra"):
+            variant.append(override.lstrip("+~"))
+    return ",".join(sorted(agent)), ",".join(sorted(variant))
+
 
 FLOAT_FORMAT = "%.9g"
 """Every real number in a CSV file: nine significant digits, enough to read back the same text."""
@@ -94,6 +126,11 @@ def check(cfg: DictConfig, scenario: str) -> None:
     """Raise ``ConfigError`` now for what would make the job fail at its start: seeds, the
     scenario and its overrides (one trial layout is drawn), the robot, sonar and agent."""
     _seeds(cfg)
+    correction = cfg.get("correction", "holm")
+    if correction not in CORRECTIONS:
+        raise ConfigError(
+            f"correction={correction!r} is unknown; choose one of {sorted(CORRECTIONS)}"
+        )
     env = make_env(cfg, scenario)
     make_controllers(cfg, 1)
     env.close()
@@ -129,7 +166,7 @@ def run_episodes(
     rows, episodes = [], []
     for k, seed in enumerate(seeds):
         episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
-        head = {**condition(env), "agent": cfg.agent.label}
+        head = {**condition(env), "variant": cfg.get("variant") or "", "agent": cfg.agent.label}
         rows += [{**head, **row} for row in episode.rows]
         episodes.append(episode)
         if on_episode is not None:

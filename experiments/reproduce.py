@@ -95,7 +95,8 @@ def report_text(outcome: Outcome, paper: list[dict[str, Any]], sweep_dir: Path) 
     parts = [
         "# Reproduction of Guo, Li, Guo (2020)",
         "",
-        f"Sweep `{sweep_dir}`: {n} robot-episodes (`python -m experiments.reproduce`).",
+        f"Sweep `{sweep_dir.parent.name}/{sweep_dir.name}`: {n} robot-episodes "
+        "(`python -m experiments.reproduce`).",
         "",
         "## Ours beside the paper",
         "",
@@ -121,8 +122,10 @@ def report_text(outcome: Outcome, paper: list[dict[str, Any]], sweep_dir: Path) 
 class Report(Aggregate):
     """The sweep's tables and figures, then ``report.md`` against ``conf/paper/<paper>.yaml``."""
 
-    def __init__(self, reference: str = "fuzzy", paper: str = "numbers") -> None:
-        super().__init__(reference)
+    def __init__(
+        self, reference: str = "fuzzy", correction: str = "holm", paper: str = "numbers"
+    ) -> None:
+        super().__init__(reference, correction)
         self.paper = claims(paper)  # read now: an error here stops the sweep before it starts
 
     def finish(self, sweep_dir: Path) -> Outcome:

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig
+from omegaconf import DictConfig, open_dict
 
 from experiments import callbacks, cli, job, progress
 
@@ -34,6 +34,10 @@ cli.register_resolvers()
 def run_one(cfg: DictConfig) -> None:
     """The Hydra task: one condition into its job folder; logs a progress line when done."""
     hc = HydraConfig.get()
+    own, variant = job.split_overrides(hc.overrides.task)
+    with open_dict(cfg):
+        cfg.agent.label = f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
+        cfg.variant = variant
     folder, sweep_dir = Path(hc.runtime.output_dir), Path(hc.sweep.dir)
     name = folder.relative_to(sweep_dir.absolute()).as_posix()
     result = job.run_job(cfg, folder, hc.runtime.choices.scenario, name)

@@ -22,7 +22,6 @@ left, > 0).
 L1, L2, R1, R2, ALPHA, DISTANCE, U, V, R = range(9)
 OBS_SIZE = 9
 SONAR = slice(L1, R2 + 1)
-OBS_NAMES = ("L1", "L2", "R1", "R2", "alpha", "distance", "u", "v", "r")
 
 SURGE, YAW = 0, 1
 ACT_SIZE = 2

@@ -128,13 +128,13 @@ class SURParallelEnv(ParallelEnv):
                 f"{self.metadata['render_modes']} or None"
             )
         self.render_mode, self.render_size = render_mode, render_size
-        self.period_s = float(settings["control_period_s"])
-        self.substeps = int(settings["substeps"])
-        self.max_time_s = float(settings["max_time_s"])
+        self.period_s = _positive(settings, "control_period_s", float)
+        self.substeps = _positive(settings, "substeps", int)
+        self.max_time_s = _positive(settings, "max_time_s", float)
         if max_cycles is not None:
-            self.max_time_s = max_cycles * self.period_s
-        if self.max_time_s <= 0:
-            raise ConfigError(f"max_time_s={self.max_time_s} must be > 0 (s)")
+            self.max_time_s = (
+                _positive({"max_cycles": max_cycles}, "max_cycles", int) * self.period_s
+            )
         self.tolerance_m = float(settings["arrival_tolerance_m"])
         self.terminate_on_collision = bool(settings["terminate_on_collision"])
         self.weights = dict(settings["reward"])
@@ -156,9 +156,11 @@ class SURParallelEnv(ParallelEnv):
 
     # -- spaces ------------------------------------------------------------------------------
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        """The same Box for every robot (see the class docstring)."""
         return self._obs_space
 
     def action_space(self, agent: str) -> gymnasium.spaces.Box:
+        """The same Box(-1, 1, (2,)) for every robot."""
         return self._act_space
 
     def _observation_space(self) -> gymnasium.spaces.Box:
@@ -192,6 +194,7 @@ class SURParallelEnv(ParallelEnv):
         return World(spec, self.robot, self.sonar_params, seed, self.period_s, self.substeps)
 
     def reset(self, seed: int | None = None, options: dict | None = None):
+        """A new episode; with ``seed`` it is the same episode, to the last bit, every time."""
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         self.world = self._make_world(self.np_random)
@@ -211,6 +214,7 @@ class SURParallelEnv(ParallelEnv):
         )
 
     def step(self, actions: dict[str, Any]):
+        """Advance one control period; finished robots leave ``agents`` (see Episode End)."""
         surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
         xmax, nmax = self._max_surge_n, self._max_yaw_nm
         for agent, action in actions.items():
@@ -277,6 +281,7 @@ class SURParallelEnv(ParallelEnv):
         }
 
     def state(self) -> np.ndarray:
+        """The global state, float32, laid out as ``state_space`` says."""
         world = self.world
         robots = world.robot_states.copy()
         robots[:, 2] = np.angle(np.exp(1j * robots[:, 2]))
@@ -286,9 +291,16 @@ class SURParallelEnv(ParallelEnv):
 
     # -- rendering ---------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
+        """The current frame (``rgb_array``), or draw it in a window (``human``)."""
         if self.render_mode is None:
             gymnasium.logger.warn("render() called without a render_mode")
             return None
+        if self.render_mode == "human" and self._window is None:
+            import pygame
+
+            # Open the window before the renderer, which falls back to SDL's dummy driver.
+            pygame.display.init()
+            self._window = pygame.display.set_mode(self.render_size)
         from sandbox.render import Renderer
 
         if self._renderer is None:
@@ -301,20 +313,37 @@ class SURParallelEnv(ParallelEnv):
         return None
 
     def _show(self, frame: np.ndarray) -> None:
-        """Blit a frame to a pygame window (a no-op window under SDL_VIDEODRIVER=dummy)."""
+        """Blit a frame to the window (a no-op window under SDL_VIDEODRIVER=dummy)."""
         import pygame
 
-        if self._window is None:
-            pygame.display.init()
-            self._window = pygame.display.set_mode(frame.shape[1::-1])
         pygame.surfarray.blit_array(self._window, frame.swapaxes(0, 1))
         pygame.event.pump()
         pygame.display.flip()
 
     def close(self) -> None:
+        """Release the renderer and close the window, if any."""
         self._renderer = None
         if self._window is not None:
             import pygame
 
             pygame.display.quit()
             self._window = None
+
+
+def _positive(settings: dict[str, Any], key: str, kind: type) -> Any:
+    """``settings[key]`` as ``kind``, or a one-line error unless it is a number above zero."""
+    value = settings[key]
+    try:
+        number = kind(value)
+    except (TypeError, ValueError):
+        number = None
+    if (
+        number is None
+        or number <= 0
+        or isinstance(value, bool)
+        or (kind is int and number != value)
+    ):
+        raise ConfigError(
+            f"{key}={value!r} must be {'a whole number' if kind is int else 'a number'} > 0"
+        )
+    return number

@@ -136,9 +136,11 @@ def random_field(
     pairs: Sequence[tuple[Point, Point]],
     rng: np.random.Generator,
     hull_radius: float,
+    keep_clear: Sequence[Point] = (),
 ) -> list[Obstacle]:
-    """A random solvable field for the (start, target) pairs, or a one-line ``LayoutError``."""
-    keepouts = [p for pair in pairs for p in pair]
+    """A random solvable field for the (start, target) pairs, or a one-line ``LayoutError``;
+    the keep-out discs surround every start and target and the ``keep_clear`` points."""
+    keepouts = [p for pair in pairs for p in pair] + list(keep_clear)
     w, h = bounds[2] - bounds[0], bounds[3] - bounds[1]
     if _packs(spec, w, h):
         for _ in range(spec.max_layouts):

@@ -75,6 +75,10 @@ class RobotParams:
     elasticity: float
 
     def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ConfigError(f"robot.{field.name}={value!r} must be a number")
         for name in (
             "radius_m",
             "mass_kg",
@@ -83,6 +87,7 @@ class RobotParams:
             "yaw_damping_nms",
             "jet_thrust_n",
             "yaw_arm_m",
+            "n_jets",
         ):
             if not getattr(self, name) > 0:
                 raise ConfigError(f"robot.{name}={getattr(self, name)} must be > 0")
@@ -142,6 +147,11 @@ class SonarParams:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mount_deg", tuple(float(a) for a in self.mount_deg))
+        if len(self.mount_deg) != 4:
+            raise ConfigError(
+                f"sonar.mount_deg={list(self.mount_deg)} must give four beams "
+                "(L1, L2, R1, R2: the observation's layout)"
+            )
         if not 0 <= self.min_range_m < self.max_range_m:
             raise ConfigError(
                 f"sonar.min_range_m={self.min_range_m} must be in "

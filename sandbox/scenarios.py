@@ -19,6 +19,7 @@ import numpy as np
 from sandbox.layout import FieldSpec, random_field
 from sandbox.motion import make_script
 from sandbox.params import ConfigError, load_yaml
+from sandbox.params import build as build_params
 from sandbox.shapes import make_obstacle
 from sandbox.world import MoverSpec, RobotSpec, WorldSpec
 
@@ -91,32 +92,58 @@ def _obstacle_count(cfg) -> int:
     return count
 
 
-def _static(cfg, bounds, pairs, rng, hull) -> list:
+def _number(cfg, key: str, default: float = 0.0) -> float:
+    value = cfg.get(key, default)
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{key}={value!r} must be a number") from None
+
+
+def _static(cfg, bounds, pairs, rng, hull, movers: list[MoverSpec]) -> list:
+    """The static obstacles: the config's list, or a random field clear of the starts, the
+    targets and the movers' waypoint paths (kinematic movers would pass through obstacles)."""
     spec = cfg.get("obstacles", [])
     if isinstance(spec, list | tuple):
         return [make_obstacle(dict(o)) for o in spec]
-    field = FieldSpec(count=_obstacle_count(cfg), **cfg.get("field", {}))
-    return random_field(field, bounds, pairs, rng, hull)
+    field = build_params(
+        FieldSpec, {"count": _obstacle_count(cfg), **cfg.get("field", {})}, "scenario.field"
+    )
+    return random_field(field, bounds, pairs, rng, hull, _path_points(movers))
 
 
-def _movers(cfg, rng, offset=(0.0, 0.0)) -> list[MoverSpec]:
-    speed = float(cfg.get("obstacle_speed", 0.0))
+def _path_points(movers: list[MoverSpec], spacing_m: float = 0.2) -> list[tuple[float, float]]:
+    """Points every ``spacing_m`` along each waypoint mover's closed path, and every start."""
+    points = []
+    for mover in movers:
+        points.append(mover.start)
+        route = getattr(mover.script, "points", ())
+        for (ax, ay), (bx, by) in zip(route, [*route[1:], *route[:1]], strict=True):
+            n = max(1, math.ceil(math.dist((ax, ay), (bx, by)) / spacing_m))
+            points += [(ax + (bx - ax) * k / n, ay + (by - ay) * k / n) for k in range(n)]
+    return points
+
+
+def _movers(cfg, rng, hull, bounds) -> list[MoverSpec]:
+    speed = _number(cfg, "obstacle_speed")
     delay_max = float(cfg.get("jitter", {}).get("mover_delay_s", 0.0))
     movers = []
     for entry in cfg.get("movers", []):
         params = dict(entry)
-        start = params.pop("start")
-        radius = float(params.pop("radius_m", 0.155))
+        start = _point(params.pop("start"), "movers.start", bounds, 0.0)
+        radius = float(params.pop("radius_m", hull))  # another SUR hull by default
         kind = params.pop("motion")
-        for key in ("a", "b"):
-            if key in params:
-                params[key] = (params[key][0] + offset[0], params[key][1] + offset[1])
-        if "points" in params:
-            params["points"] = [(p[0] + offset[0], p[1] + offset[1]) for p in params["points"]]
         params.setdefault("delay_s", rng.uniform(0.0, delay_max) if delay_max else 0.0)
-        start = (start[0] + offset[0], start[1] + offset[1])
         movers.append(MoverSpec(start, make_script(kind, speed, **params), radius))
     return movers
+
+
+def _current(cfg) -> tuple[float, float]:
+    """The uniform water current (world frame, m/s) from ``current: {speed_m_s, heading_deg}``."""
+    current = cfg.get("current") or {}
+    speed = _number(current, "speed_m_s")
+    heading = math.radians(_number(current, "heading_deg"))
+    return speed * math.cos(heading), speed * math.sin(heading)
 
 
 def _facing(start, target) -> float:
@@ -139,7 +166,7 @@ def fixed(cfg, rng, hull) -> WorldSpec:
         entries = [{**entries[0], **{k: cfg[k] for k in ("start", "target") if cfg.get(k)}}]
     for i, entry in enumerate(entries):
         start = _point(entry["start"], f"robots[{i}].start", bounds, hull)
-        target = _point(entry["target"], f"robots[{i}].target", bounds, 0.0)
+        target = _point(entry["target"], f"robots[{i}].target", bounds, hull)
         dx, dy = rng.uniform(-1, 1, 2) * float(jitter.get("start_m", 0.0))
         start = (start[0] + dx, start[1] + dy)
         heading = entry.get("heading_deg")
@@ -147,7 +174,9 @@ def fixed(cfg, rng, hull) -> WorldSpec:
         psi += math.radians(rng.uniform(-1, 1) * float(jitter.get("heading_deg", 0.0)))
         robots.append(RobotSpec(start, psi, target))
     pairs = [(r.start, r.target) for r in robots]
-    return WorldSpec(bounds, robots, _static(cfg, bounds, pairs, rng, hull), _movers(cfg, rng))
+    movers = _movers(cfg, rng, hull, bounds)
+    obstacles = _static(cfg, bounds, pairs, rng, hull, movers)
+    return WorldSpec(bounds, robots, obstacles, movers, _current(cfg))
 
 
 @register("random")
@@ -164,7 +193,7 @@ def random_scenario(cfg, rng, hull) -> WorldSpec:
     separation = float(cfg.get("min_separation_m", 0.0))
     given_start, given_target = cfg.get("start"), cfg.get("target")
     start = _point(given_start, "start", bounds, hull) if given_start is not None else None
-    target = _point(given_target, "target", bounds, 0.0) if given_target is not None else None
+    target = _point(given_target, "target", bounds, hull) if given_target is not None else None
     for _ in range(1000):
         s = start or (
             rng.uniform(xmin + margin, xmax - margin),
@@ -179,8 +208,9 @@ def random_scenario(cfg, rng, hull) -> WorldSpec:
     else:
         raise ConfigError(f"min_separation_m={separation} cannot fit in tank_m={list(bounds)}")
     robots = [RobotSpec(s, _facing(s, t), t)]
-    obstacles = _static(cfg, bounds, [(s, t)], rng, hull)
-    return WorldSpec(bounds, robots, obstacles, _movers(cfg, rng))
+    movers = _movers(cfg, rng, hull, bounds)
+    obstacles = _static(cfg, bounds, [(s, t)], rng, hull, movers)
+    return WorldSpec(bounds, robots, obstacles, movers, _current(cfg))
 
 
 @register("ring")
@@ -201,4 +231,6 @@ def ring(cfg, rng, hull) -> WorldSpec:
         target = (c - radius * math.cos(a), c - radius * math.sin(a))
         robots.append(RobotSpec(start, _facing(start, target), target))
     pairs = [(r.start, r.target) for r in robots]
-    return WorldSpec(bounds, robots, _static(cfg, bounds, pairs, rng, hull), _movers(cfg, rng))
+    movers = _movers(cfg, rng, hull, bounds)
+    obstacles = _static(cfg, bounds, pairs, rng, hull, movers)
+    return WorldSpec(bounds, robots, obstacles, movers, _current(cfg))

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 
+from sandbox.params import ConfigError
+
 
 @dataclasses.dataclass(frozen=True)
 class Circle:
@@ -23,9 +25,6 @@ class Circle:
     def distance(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
         """Distance from points to the surface (0 inside)."""
         return np.maximum(np.hypot(px - self.x, py - self.y) - self.r, 0.0)
-
-    def segments(self) -> list[tuple[float, float, float, float]]:
-        return []
 
 
 @dataclasses.dataclass(frozen=True)
@@ -65,11 +64,16 @@ Obstacle = Circle | Rect
 
 def make_obstacle(spec: dict) -> Obstacle:
     """Build an obstacle from a config entry: ``{circle: [x, y, r]}`` or
-    ``{rect: [x, y, width, height]}`` / ``{rect: [x, y, width, height, angle_deg]}``."""
-    if "circle" in spec:
-        x, y, r = spec["circle"]
-        return Circle(float(x), float(y), float(r))
-    if "rect" in spec:
-        x, y, w, h, *rest = spec["rect"]
-        return Rect(float(x), float(y), w / 2, h / 2, math.radians(rest[0]) if rest else 0.0)
-    raise ValueError(f"obstacle {spec!r} must be {{circle: [x, y, r]}} or {{rect: [x, y, w, h]}}")
+    ``{rect: [x, y, width, height]}`` / ``{rect: [x, y, width, height, angle_deg]}`` (m, deg)."""
+    try:
+        if "circle" in spec:
+            x, y, r = (float(v) for v in spec["circle"])
+            return Circle(x, y, r)
+        if "rect" in spec:
+            x, y, w, h, *rest = (float(v) for v in spec["rect"])
+            return Rect(x, y, w / 2, h / 2, math.radians(rest[0]) if rest else 0.0)
+    except (TypeError, ValueError):
+        pass
+    raise ConfigError(
+        f"obstacle {spec!r} must be {{circle: [x, y, r]}} or {{rect: [x, y, w, h(, angle_deg)]}}"
+    )

@@ -41,11 +41,11 @@ class RobotSpec:
 
 @dataclasses.dataclass
 class MoverSpec:
-    """A moving obstacle: a disc of ``radius_m`` (a SUR hull by default) following ``script``."""
+    """A moving obstacle: a disc of ``radius_m`` following ``script``."""
 
     start: tuple[float, float]
     script: Script
-    radius_m: float = 0.155
+    radius_m: float
 
 
 @dataclasses.dataclass

@@ -63,10 +63,12 @@ def test_fuzzy_controller_feeds_the_nearer_reading_of_each_side():
 
 def test_echoes_beyond_the_target_are_ignored_and_nearer_ones_kept():
     controller = agents.make("basic")
-    masked = controller.sonar(observation(l1=0.2, l2=0.5, alpha=0.0, distance=0.5))
-    np.testing.assert_allclose(masked, [0.2, 0.8, 0.8, 0.8])  # 0.5 + 0.155 > 0.5: beyond
+    masked = controller.sonar(observation(l1=0.2, l2=0.55, alpha=0.0, distance=0.5))
+    np.testing.assert_allclose(masked, [0.2, 0.8, 0.8, 0.8])  # 0.55 > 0.5: past the target
+    kept = controller.sonar(observation(l1=0.45, distance=0.5))
+    np.testing.assert_allclose(kept, [0.45, 0.8, 0.8, 0.8])  # nearer than the target
     keep = agents.make("basic", ignore_beyond_target=False)
-    np.testing.assert_allclose(keep.sonar(observation(l2=0.5, distance=0.5)), [0.8, 0.5, 0.8, 0.8])
+    np.testing.assert_allclose(keep.sonar(observation(l2=0.7, distance=0.5)), [0.8, 0.7, 0.8, 0.8])
 
 
 def test_basic_thresholds_are_the_safety_distances_of_eq_13_and_14():

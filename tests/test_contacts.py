@@ -38,7 +38,9 @@ def test_full_thrust_into_an_obstacle_never_passes_it():
 
 def test_a_fast_moving_obstacle_pushes_the_robot_instead_of_passing_through():
     speed = 3 * P.top_speed_m_s
-    mover = MoverSpec((2.2, 1.0), make_script("line", speed, heading_deg=180, at_wall="stop"))
+    mover = MoverSpec(
+        (2.2, 1.0), make_script("line", speed, heading_deg=180, at_wall="stop"), 0.155
+    )
     world = lone_robot(bounds=TANK, start=(1.2, 1.0), movers=(mover,))
     for _ in range(40):
         world.step([0.0], [0.0])

@@ -19,7 +19,7 @@ def run(seed: int) -> tuple[np.ndarray, np.ndarray]:
         np.random.default_rng(seed),
         0.155,
     )
-    mover = MoverSpec((1.2, 1.7), make_script("line", 0.2, heading_deg=-60))
+    mover = MoverSpec((1.2, 1.7), make_script("line", 0.2, heading_deg=-60), 0.155)
     world = World(
         WorldSpec(TANK, robots, field, [mover]),
         robot_params(),

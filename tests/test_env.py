@@ -151,18 +151,29 @@ def test_random_fields_are_solvable_for_100_seeds_in_a_row(count):
 
 
 def test_multi_robots_see_each_other():
-    env = sandbox.parallel_env(scenario="multi", robots=4, obstacles=0)
+    env = sandbox.parallel_env(scenario="multi", robots=2, obstacles=0, obstacle_speed=0.0)
     env.reset(seed=0)
     owners = env.world.circles[:, 3]
-    assert sorted(owners[owners >= 0]) == [0, 1, 2, 3]
-    seen = False
-    for _ in range(300):
-        obs, *_ = env.step({a: [1.0, 0.0] for a in env.agents})
-        # Every robot heads for the centre: some beam must read another robot.
-        if any(o[contract.SONAR].min() < 0.8 for o in obs.values()):
-            seen = True
+    assert sorted(owners[owners >= 0]) == [0, 1]
+    for _ in range(300):  # the two robots head for each other's start, through the centre
+        obs, *_ = env.step({a: [0.6, 0.0] for a in env.agents})
+        gap = math.dist(*env.world.poses[:, :2]) - 2 * 0.155
+        if gap < 0.6:
             break
-    assert seen
+    # Each robot's nearest echo is the other robot, about the gap between the hulls away.
+    for o in obs.values():
+        assert o[contract.SONAR].min() == pytest.approx(gap, abs=0.05)
+
+
+def test_random_obstacles_keep_clear_of_the_movers_paths():
+    for seed in range(10):
+        env = sandbox.parallel_env(scenario="multi", robots=4)
+        env.reset(seed=seed)
+        (ax, ay), (bx, by) = env.world.spec.movers[0].script.points
+        xs = np.linspace(ax, bx, 200)
+        ys = np.linspace(ay, by, 200)
+        for ob in env.world.spec.obstacles:
+            assert ob.distance(xs, ys).min() > 0.155  # the mover's hull passes
 
 
 @pytest.mark.parametrize(
@@ -173,7 +184,12 @@ def test_multi_robots_see_each_other():
         ({"scenario": "random", "obstacles": -3}, "obstacles=-3 must be a whole number"),
         ({"scenario": "random", "obstacles": 2.5}, "obstacles=2.5 must be a whole number"),
         ({"scenario": "front", "robots": 3}, "robots=3 cannot be set"),
-        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1.0 must be > 0"),
+        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1 must be a number > 0"),
+        ({"scenario": "front", "substeps": 0}, "substeps=0 must be a whole number > 0"),
+        ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a number"),
+        ({"scenario": "front", "obstacles": [{"circle": [1, 1]}]}, "must be {circle: [x, y, r]}"),
+        ({"scenario": "front", "target": [2.25, 0.95]}, "target=[2.25, 0.95] is outside"),
+        ({"scenario": "front", "sonar": {"mount_deg": [90]}}, "must give four beams"),
         ({"scenario": "front", "render_mode": "ascii"}, "render_mode='ascii' must be one of"),
         ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be >= 1"),
         ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),

@@ -21,7 +21,7 @@ W, H = 640, 512
 
 PILLAR, BOX = Circle(1.5, 1.0, 0.1), Rect(1.0, 0.4, 0.1, 0.05, 0.3)
 ONE_ROBOT = (RobotSpec((0.5, 1.0), 0.0, (2.0, 1.0)),)
-MOVER = MoverSpec((2.2, 0.5), make_script("line", 0.2, heading_deg=180))
+MOVER = MoverSpec((2.2, 0.5), make_script("line", 0.2, heading_deg=180), 0.155)
 
 
 def tank(robots=ONE_ROBOT, obstacles=(PILLAR, BOX), movers=(MOVER,)) -> World:

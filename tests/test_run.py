@@ -31,7 +31,7 @@ def test_run_prints_the_metrics_and_writes_them_under_the_working_directory(tmp_
     assert "| path_length_m |" in done.stdout and "agent=fuzzy" in done.stdout
     (folder,) = (tmp_path / "results" / "run").iterdir()
     episodes = pd.read_csv(folder / "episodes.csv")
-    assert list(episodes.columns[:8]) == [*CONDITION, "agent", "seed", "robot"]
+    assert list(episodes.columns[: len(CONDITION) + 3]) == [*CONDITION, "agent", "seed", "robot"]
     assert episodes["scenario"].tolist() == ["front", "front"]
     assert (folder / "summary.csv").is_file() and (folder / ".hydra" / "config.yaml").is_file()
     assert (tmp_path / "results" / "latest").resolve() == folder.resolve()

@@ -95,7 +95,7 @@ def test_a_robot_alone_never_sees_its_own_hull():
 
 
 def test_robots_and_moving_obstacles_appear_on_the_sonar():
-    mover = MoverSpec((0.0, -0.6), make_script("line", 0.0))
+    mover = MoverSpec((0.0, -0.6), make_script("line", 0.0), 0.155)
     spec = WorldSpec(
         (-5, -5, 5, 5),
         [RobotSpec((0, 0), 0.0, (1, 0)), RobotSpec((0.0, 0.6), 0.0, (1, 0))],

@@ -16,13 +16,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from experiments import progress, tables
+from experiments import job, progress, tables
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
 
 TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
-JOBS = ("agent=basic,env.max_time_s=20", "agent=fuzzy,env.max_time_s=20")
+JOBS = ("agent=basic,env.max_time_s=20,seeds=2", "agent=fuzzy,env.max_time_s=20,seeds=2")
 
 BOOM = '''
 class Boom:
@@ -83,7 +83,7 @@ def test_sweep_writes_every_table_with_the_documented_columns(swept):
     assert episodes["seed"].tolist() == [0, 1, 0, 1]
     assert set(episodes["scenario"]) == {"random"}
     summary = pd.read_csv(folder / "summary.csv")
-    assert list(summary.columns[:7]) == [*CONDITION, "agent", "n"]
+    assert list(summary.columns[: len(CONDITION) + 2]) == [*CONDITION, "agent", "n"]
     assert "path_length_m_ci_high" in summary.columns
     comparison = pd.read_csv(folder / "comparison.csv")
     assert set(comparison["agent"]) == {"basic"} and set(comparison["reference"]) == {"fuzzy"}
@@ -165,3 +165,30 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         outputs[name] = (tmp_path / name / "episodes.csv").read_bytes()
     assert len(set(outputs.values())) == 1
     assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
+
+
+def test_agent_and_other_overrides_keep_conditions_apart():
+    own, variant = job.split_overrides(
+        [
+            "agent=fuzzy",
+            "agent.table=printed",
+            "+agent.gain=2",
+            "obstacles=20",
+            "sonar.dropout_prob=0.1",
+            "seeds=5",
+            "robot.jet_thrust_n=0.2",
+        ]
+    )
+    assert own == "gain=2,table=printed"
+    assert variant == "robot.jet_thrust_n=0.2,sonar.dropout_prob=0.1"
+
+
+@pytest.mark.parametrize("agent", ["fuzzy", "basic", "apf", "random"])
+def test_every_agent_builds_from_a_composed_condition(agent):
+    from hydra import compose, initialize_config_module
+
+    with initialize_config_module("conf", version_base="1.3"):
+        cfg = compose("job", overrides=[f"agent={agent}", "robot.jet_thrust_n=0.2"])
+    (controller,) = job.make_controllers(cfg, 1)
+    if hasattr(controller, "pilot"):  # tuned on the condition's robot, not the default one
+        assert controller.pilot.constants[-2] == pytest.approx(4 * 0.2)

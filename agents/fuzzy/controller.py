@@ -30,8 +30,8 @@ class FuzzyController(GuidanceController):
         vz: str = "VS",
         inference: str = "exact",
         speed_per_step: float = 1 / 6,
-        robot: str = "sur",
-        sonar: str = "us1000",
+        robot: str | dict = "sur",
+        sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
     ):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)

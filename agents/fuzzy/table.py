@@ -126,9 +126,9 @@ class ResponseTable:
         """Tabulate ``rules`` (default: the default rule base) by exact inference on the grid.
 
         ``d_step_cm=None`` means 0.5 cm for the 2-D nearest_side surfaces and 1 cm for the 3-D
-        all_rules volume (1.2 M points). At 1 cm the amended nearest_side table is off by up
-        to 2.2 deg in the first centimetre, just left of alpha = 0, where a tiny MD membership
-        lets the wide NS set pull the centroid; 0.5 cm halves that.
+        all_rules volume (1.2 M points). At 1 cm the amended and graded nearest_side tables
+        are off by up to 2.06 deg in the first centimetre, just left of alpha = 0, where a tiny
+        MD membership lets the wide NS set pull the centroid; 0.5 cm brings that to 1.15 deg.
         """
         if interpolator not in INTERPOLATORS:
             raise ValueError(f"interpolator={interpolator!r}; choose one of {INTERPOLATORS}")

@@ -13,8 +13,6 @@ job:
     override_dirname:
       exclude_keys:              # left out of job folder names (the job checks them itself)
         - experiment
-        - seeds
-        - seed_offset
 callbacks:
   latest:                        # <results root>/latest -> the newest run or sweep folder
     _target_: experiments.callbacks.LatestLink

@@ -22,3 +22,6 @@ jitter:                          # per-seed variation, like the paper's repeated
   start_m: 0.02                  # uniform +- on each start coordinate (m)
   heading_deg: 5.0               # uniform +- on the start heading (deg)
   mover_delay_s: 1.0             # movers start after U(0, this) seconds
+current:                         # uniform water current; damping acts on the velocity relative to it
+  speed_m_s: 0.0                 # m/s
+  heading_deg: 0.0               # direction it flows to, CCW from the x axis (deg)

@@ -12,11 +12,14 @@ field:
   wall_gap_m: 0.05
   keepout_m: 0.4
   max_layouts: 50
-movers:
-  - start: [0.4, 0.4]            # m from the tank's lower-left corner
-    motion: line
-    heading_deg: 35.0
-    at_wall: reflect
+movers:                          # m from the tank's lower-left corner; the random obstacles
+  - start: [0.4, 2.0]            # keep clear of its path
+    motion: shuttle              # back and forth across the ring, through its centre
+    a: [0.4, 2.0]
+    b: [3.6, 2.0]
     radius_m: 0.155
 obstacle_speed: 0.1              # m/s
 max_time_s: 180.0                # this arena's episode time limit (s): paths of 3-5 m at 5-10 cm/s
+current:                         # uniform water current; damping acts on the velocity relative to it
+  speed_m_s: 0.0                 # m/s
+  heading_deg: 0.0               # direction it flows to, CCW from the x axis (deg)

@@ -18,3 +18,6 @@ wall_margin_m: 0.4               # drawn starts/targets stay this far from the w
 movers: []
 obstacle_speed: 0.2              # m/s, for any movers
 max_time_s: 240.0                # this arena's episode time limit (s): paths of 3-5 m at 5-10 cm/s
+current:                         # uniform water current; damping acts on the velocity relative to it
+  speed_m_s: 0.0                 # m/s
+  heading_deg: 0.0               # direction it flows to, CCW from the x axis (deg)

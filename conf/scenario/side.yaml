@@ -21,3 +21,6 @@ jitter:
   start_m: 0.02
   heading_deg: 5.0
   mover_delay_s: 1.0
+current:                         # uniform water current; damping acts on the velocity relative to it
+  speed_m_s: 0.0                 # m/s
+  heading_deg: 0.0               # direction it flows to, CCW from the x axis (deg)
