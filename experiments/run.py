@@ -22,7 +22,7 @@ from omegaconf import DictConfig
 from experiments import callbacks, cli, job, tables
 from experiments.metrics import REACHED_ONLY
 from sandbox.params import ConfigError
-from sandbox.record import check_path, save_animation
+from sandbox.record import Frames, check_path, save_animation
 
 log = logging.getLogger(__name__)
 
@@ -78,7 +78,7 @@ def run_condition(cfg: DictConfig) -> None:
     hc = HydraConfig.get()
     folder, scenario = Path(hc.runtime.output_dir), hc.runtime.choices.scenario
     animation = animation_path(cfg, folder)
-    frames = [] if animation else None
+    frames = Frames() if animation else None
 
     def progress(done: int, total: int) -> None:
         log.info("episode %d/%d", done, total)
@@ -92,7 +92,7 @@ def run_condition(cfg: DictConfig) -> None:
     head = ", ".join(f"{key}={rows[key].iloc[0]}" for key in keys)
     print(f"\n{head}: {len(episodes)} episodes\n\n{tables.to_markdown(metrics_table(summary))}")
     if animation:
-        save_animation(frames, animation)
+        save_animation(frames.frames, animation, frames.fps)
         data = {
             f"run/{cfg.agent.label}/{e.rows[0]['seed']}": (e.scene, e.trajectories)
             for e in episodes

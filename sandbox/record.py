@@ -35,6 +35,28 @@ def check_path(path: str | os.PathLike) -> Path:
     return path
 
 
+class Frames:
+    """Collects an episode's frames with bounded memory: past ``max_frames`` it drops every
+    other frame kept and keeps one in two from then on, so a long episode becomes an
+    animation of at most ``max_frames`` frames still played in real time (see ``fps``)."""
+
+    def __init__(self, fps: float = 10, max_frames: int = 300):
+        self.frames: list[np.ndarray] = []
+        self.stride, self._seen, self._fps, self._max = 1, 0, fps, max_frames
+
+    def append(self, frame: np.ndarray) -> None:
+        if self._seen % self.stride == 0:
+            self.frames.append(frame)
+            if len(self.frames) > self._max:
+                self.frames, self.stride = self.frames[::2], 2 * self.stride
+        self._seen += 1
+
+    @property
+    def fps(self) -> float:
+        """Frames per second that keep the kept frames in real time."""
+        return self._fps / self.stride
+
+
 def save_animation(frames: Sequence[np.ndarray], path: str | os.PathLike, fps: float = 10) -> Path:
     """Write ``frames`` (each height x width x 3 uint8) to ``path``, GIF or MP4 by extension.
 
@@ -64,18 +86,20 @@ def record(
 
     ``env`` is a PettingZoo ParallelEnv made with ``render_mode="rgb_array"``. The episode
     ends when no agent is left or after ``max_steps`` steps; the animation holds the frame
-    after the reset and one after every step. Returns the path written.
+    after the reset and one after every step (thinned past 300 frames, see ``Frames``).
+    Returns the path written.
     """
     path = check_path(path)
     obs, _ = env.reset(seed=seed)
-    frames = [_render(env)]
+    frames = Frames(fps)
+    frames.append(_render(env))
     steps = 0
     while env.agents and (max_steps is None or steps < max_steps):
         actions = {agent: policy(agent, obs[agent]) for agent in env.agents}
         obs, *_ = env.step(actions)
         frames.append(_render(env))
         steps += 1
-    return save_animation(frames, path, fps)
+    return save_animation(frames.frames, path, frames.fps)
 
 
 def _render(env: Any) -> np.ndarray:

@@ -225,3 +225,14 @@ def test_record_stops_at_max_steps(tmp_path):
     env = FakeParallelEnv(tank(), {"sur_0": 100})
     path = record(env, lambda agent, obs: 0.9, tmp_path / "run.gif", max_steps=3)
     assert iio.imread(path, index=None).shape[0] == 4
+
+
+def test_long_episodes_are_thinned_to_a_bounded_number_of_frames_in_real_time():
+    from sandbox.record import Frames
+
+    frames = Frames(fps=10, max_frames=50)
+    for k in range(1000):
+        frames.append(np.full((2, 2, 3), k % 256, dtype=np.uint8))
+    assert len(frames.frames) <= 50
+    assert len(frames.frames) / frames.fps == pytest.approx(1000 / 10, rel=0.05)  # seconds
+    assert frames.frames[1][0, 0, 0] == frames.stride % 256  # every stride-th frame kept
