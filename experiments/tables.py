@@ -273,9 +273,16 @@ def verdict(
                 f"success {row['reference_mean']:.0%} vs {row['agent_mean']:.0%}"
                 f" (Fisher p_adj={row['fisher_p_adj']:.2g})"
             )
-        label = " ".join(f"{k}={v}" for k, v in zip(keys, condition[:-1], strict=True))
+        label = " ".join(
+            f"{k}={v}" for k, v in zip(keys, condition[:-1], strict=True) if not _blank(v)
+        )
         lines.append(f"{label or 'all'}: {', '.join(parts)}")
     return lines
+
+
+def _blank(value: object) -> bool:
+    """True for a missing key value (NaN, None or an empty string, as a CSV reads it back)."""
+    return value is None or value == "" or (isinstance(value, float) and math.isnan(value))
 
 
 def _cell(value: object, floatfmt: str) -> str:
