@@ -39,6 +39,7 @@ class PotentialFieldController(GuidanceController):
         self.influence, self.cruise_speed = influence_m, cruise_speed
 
     def act(self, observation: np.ndarray) -> np.ndarray:
+        """Fly along the sum of the pull to the target and the pushes from the echoes."""
         obs = observation
         alpha = float(obs[contract.ALPHA])
         fx, fy = self.attraction * math.cos(alpha), self.attraction * math.sin(alpha)

@@ -52,6 +52,7 @@ class BasicController(GuidanceController):
         return bool(min(l2, r1) < self.front_m or min(l1, r2) < self.side_m)
 
     def act(self, observation: np.ndarray) -> np.ndarray:
+        """Go for the target; while a beam is inside its threshold, turn from the nearer side."""
         obs = observation
         readings = self.sonar(obs)
         if not self.avoiding(readings):

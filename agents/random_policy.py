@@ -17,11 +17,13 @@ class RandomController(Controller):
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
+        """Reseed the generator and forget the held action."""
         self.rng = np.random.default_rng(seed)
         self._steps = 0
         self._action = np.zeros(2, dtype=np.float32)
 
     def act(self, observation: np.ndarray) -> np.ndarray:
+        """The held random action; a new one every ``hold_steps`` calls."""
         if self._steps % self.hold_steps == 0:
             self._action = self.rng.uniform(-1.0, 1.0, 2).astype(np.float32)
         self._steps += 1

@@ -35,6 +35,7 @@ class Line:
     def velocity(
         self, t: float, x: float, y: float, radius: float, bounds: Bounds, period_s: float
     ) -> tuple[float, float]:
+        """Velocity (m/s) for the next ``period_s`` of a hull of ``radius`` (m) at (x, y) m."""
         if t < self.delay_s:
             return 0.0, 0.0
         xmin, ymin, xmax, ymax = bounds
@@ -66,6 +67,7 @@ class Waypoints:
     def velocity(
         self, t: float, x: float, y: float, radius: float, bounds: Bounds, period_s: float
     ) -> tuple[float, float]:
+        """Velocity (m/s) towards the next waypoint, never overshooting it within a period."""
         if t < self.delay_s or self.speed_m_s == 0:
             return 0.0, 0.0
         gx, gy = self.points[self._next]

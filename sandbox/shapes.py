@@ -20,6 +20,7 @@ class Circle:
 
     @property
     def bounding_radius(self) -> float:
+        """Radius (m) of the smallest circle about the centre that holds the shape."""
         return self.r
 
     def distance(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
@@ -39,9 +40,11 @@ class Rect:
 
     @property
     def bounding_radius(self) -> float:
+        """Radius (m) of the smallest circle about the centre that holds the shape."""
         return math.hypot(self.hw, self.hh)
 
     def corners(self) -> list[tuple[float, float]]:
+        """The four corners (m), counter-clockwise."""
         c, s = math.cos(self.angle), math.sin(self.angle)
         local = [(-self.hw, -self.hh), (self.hw, -self.hh), (self.hw, self.hh), (-self.hw, self.hh)]
         return [(self.x + c * u - s * v, self.y + s * u + c * v) for u, v in local]
@@ -55,6 +58,7 @@ class Rect:
         return np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0))
 
     def segments(self) -> list[tuple[float, float, float, float]]:
+        """The four sides as (ax, ay, bx, by) rows (m), for the ray caster."""
         pts = self.corners()
         return [(*pts[i], *pts[(i + 1) % 4]) for i in range(4)]
 

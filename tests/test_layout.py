@@ -44,7 +44,8 @@ def test_generated_fields_respect_keepouts_walls_and_are_solvable(seed):
         assert TANK[0] + ob.bounding_radius <= ob.x <= TANK[2] - ob.bounding_radius
         assert TANK[1] + ob.bounding_radius <= ob.y <= TANK[3] - ob.bounding_radius
     for a, b in itertools.combinations(field, 2):
-        assert math.hypot(a.x - b.x, a.y - b.y) >= a.bounding_radius + b.bounding_radius
+        gap = math.hypot(a.x - b.x, a.y - b.y) - a.bounding_radius - b.bounding_radius
+        assert gap >= spec.min_gap_m
     assert is_solvable(field, TANK, R, PAIRS)
 
 

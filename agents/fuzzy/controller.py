@@ -51,6 +51,7 @@ class FuzzyController(GuidanceController):
         return infer_one(d_left, d_right, alpha, self.rules)
 
     def act(self, observation: np.ndarray) -> np.ndarray:
+        """Infer theta and S_a and let the pilot fly them."""
         theta, step = self.decide(observation)
         return self.pilot.command(theta, step * self.speed_per_step, observation)
 
