@@ -8,21 +8,10 @@ MPE2 ``simple_spread_v3`` (N=3, continuous actions, random actions; install with
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+from world_step import rate  # this folder is on the path when run as a script
 
 import sandbox
-
-
-def rate(step, seconds: float = 2.0) -> float:
-    step()
-    n, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:
-        for _ in range(50):
-            step()
-        n += 50
-    return n / (time.perf_counter() - start)
 
 
 def env_rates(config: dict) -> tuple[float, float]:

@@ -37,6 +37,7 @@ def build(n_robots: int, seed: int = 0) -> World:
 
 
 def rate(fn, seconds: float = 1.5) -> float:
+    """Calls of ``fn`` per second, over ``seconds`` after one warm-up call."""
     fn()
     n, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
