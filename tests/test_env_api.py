@@ -23,8 +23,9 @@ CASES = [
     {"scenario": "random", "obstacles": 20},
     {"scenario": "multi", "robots": 1},
     {"scenario": "multi", "robots": 4},
+    {"scenario": "front_agents"},
 ]
-IDS = [f"{c['scenario']}-{c.get('robots', 1)}" for c in CASES]
+IDS = [f"{c['scenario']}-{c.get('robots', '')}" for c in CASES]
 
 
 @pytest.mark.parametrize("config", CASES, ids=IDS)

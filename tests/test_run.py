@@ -50,3 +50,28 @@ def test_render_gif_saves_the_first_episode_and_its_trajectory_figure(tmp_path):
     (folder,) = (tmp_path / "results" / "run").iterdir()
     assert (folder / "episode.gif").stat().st_size > 0
     assert list((folder / "figures").glob("trajectories_*.png"))
+
+
+def test_a_controller_of_your_own_runs_through_the_entry_point(tmp_path):
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "experiments.run",
+            "agent=external",
+            "agent._target_=my_controller.Bug0",
+            "+agent.gain=2.0",
+            "scenario=side",
+            "seeds=1",
+            "env.max_time_s=30",
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "PYTHONPATH": str(examples), "MPLBACKEND": "Agg"},
+    )
+    assert done.returncode == 0, done.stderr
+    rows = pd.read_csv(next(tmp_path.glob("results/run/*/episodes.csv")))
+    assert set(rows["agent"]) == {"external"} and len(rows) == 1
