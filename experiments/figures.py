@@ -31,53 +31,27 @@ import pandas as pd
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Circle, Patch, Polygon, Rectangle
+from matplotlib.patches import Patch
 
 from experiments.episode import Scene
-from experiments.metrics import Trajectory, cross_track_series, wrap_angle
+from experiments.figure_style import (
+    PAGE_WIDTH_IN,
+    STYLE,
+    agent_colours,
+    agent_order,
+    condition_label,
+)
+from experiments.metrics import Trajectory, cross_track_series
 from experiments.tables import condition_keys
-
-AGENT_COLOURS = {
-    "fuzzy": "#0072B2",  # blue (Okabe-Ito palette: safe for colour-blind readers and in grey)
-    "basic": "#D55E00",  # vermillion
-    "apf": "#009E73",  # bluish green
-    "random": "#8C8C8C",  # grey: the floor, not a contender
-}
-OTHER_COLOURS = ("#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
-"""Colours of further agent labels (e.g. rule-table variants), in sorted-label order."""
-
-COLUMN_WIDTH_IN = 3.5  # one journal column
-PAGE_WIDTH_IN = 7.0  # both columns
-STYLE = {
-    "font.size": 8,
-    "axes.titlesize": 8,
-    "axes.labelsize": 8,
-    "legend.fontsize": 7,
-    "xtick.labelsize": 7,
-    "ytick.labelsize": 7,
-    "lines.linewidth": 1.2,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "legend.frameon": False,
-    "pdf.fonttype": 42,  # TrueType in the PDF, which journals accept and editors can edit
-    "savefig.dpi": 300,
-}
-"""rcParams of every figure: 7-8 pt type at the printed size."""
+from experiments.trajectory_figure import trajectory_figure
 
 PNG_METADATA = {"Software": None}
 PDF_METADATA = {"CreationDate": None, "Creator": None, "Producer": None}
 
-LAYOUT_TOLERANCE_M = 0.05
-"""Scenes whose geometry differs by at most this (m) have the same layout: the paper scenarios'
-per-seed start jitter (2 cm) and mover delay do not make a new layout."""
-
-OVERLAY_ALPHA = 0.35  # one seed's path among all seeds of a fixed layout
 GRID_STEP_S = 0.1  # time step of the common grid of the cross-track figure (control period)
 BAND = (10, 90)  # percentiles of the cross-track band
 SWEPT = {"obstacles": "static obstacles (count)", "obstacle_speed": "obstacle speed (m/s)"}
 """Keys that get a sweep figure, with their axis labels."""
-
-TANK, OBSTACLE, MOVER = "#263340", "#B8AC98", "#5A5C66"
 
 
 def episode_key(job: str, agent: str, seed: int) -> str:
@@ -102,42 +76,6 @@ def episode_runs(episodes: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=[*by, "key", "reached"])
 
 
-def agent_order(labels: Sequence[str]) -> list[str]:
-    """Agent labels in legend order: those of ``AGENT_COLOURS`` first, then the rest sorted."""
-    known = [label for label in AGENT_COLOURS if label in set(labels)]
-    return known + sorted(set(labels) - set(AGENT_COLOURS))
-
-
-def agent_colours(labels: Sequence[str]) -> dict[str, str]:
-    """A colour per agent label: ``AGENT_COLOURS``, then ``OTHER_COLOURS`` in sorted order."""
-    others = sorted(set(labels) - set(AGENT_COLOURS))
-    extra = {label: OTHER_COLOURS[i % len(OTHER_COLOURS)] for i, label in enumerate(others)}
-    return {**AGENT_COLOURS, **extra}
-
-
-def _value(value: object) -> str:
-    """A condition value as text: whole floats without their ``.0``."""
-    if isinstance(value, float) and value.is_integer():
-        return str(int(value))
-    return str(value)
-
-
-def condition_label(keys: Sequence[str], values: Sequence) -> str:
-    """``"random, 20 obstacles, 0.2 m/s"``: a condition's keys in words, NaN keys left out."""
-    words = {
-        "scenario": "{}",
-        "obstacles": "{} obstacles",
-        "obstacle_speed": "{} m/s",
-        "robots": "{} robots",
-    }
-    parts = [
-        words.get(key, key + "={}").format(_value(value))
-        for key, value in zip(keys, values, strict=True)
-        if not pd.isna(value)
-    ]
-    return ", ".join(parts) or "all episodes"
-
-
 def _conditions(frame: pd.DataFrame) -> Iterator[tuple[str, pd.DataFrame]]:
     """``frame``'s conditions in sorted order, each with its label, which names the scenario
     and only the keys that vary across ``frame`` (a key held fixed would only lengthen it)."""
@@ -149,150 +87,6 @@ def _conditions(frame: pd.DataFrame) -> Iterator[tuple[str, pd.DataFrame]]:
     for values, group in frame.groupby(keys, dropna=False, sort=True):
         named = [v for k, v in zip(keys, values, strict=True) if k in shown]
         yield condition_label(shown, named), group
-
-
-def same_layout(scenes: Sequence[Scene], tol_m: float = LAYOUT_TOLERANCE_M) -> bool:
-    """Whether all ``scenes`` have one layout: tank, obstacles, starts, targets and the movers'
-    first positions agree within ``tol_m`` (mover timing is free)."""
-
-    def geometry(scene: Scene) -> list[np.ndarray]:
-        return [
-            scene.bounds,
-            scene.circles,
-            scene.boxes,
-            scene.starts,
-            scene.targets,
-            scene.movers[:, :1],
-            scene.mover_radius,
-        ]
-
-    first = geometry(scenes[0])
-    return all(
-        a.shape == b.shape and np.allclose(a, b, rtol=0.0, atol=tol_m)
-        for scene in scenes[1:]
-        for a, b in zip(first, geometry(scene), strict=True)
-    )
-
-
-def _merged(s: np.ndarray, t: np.ndarray, p: np.ndarray, q: np.ndarray, tol_m: float):
-    """Segment s-t extended to cover p-q if both lie on one line and overlap, else None."""
-    u = (t - s) / np.hypot(*(t - s))
-    off_line = [abs(u[0] * (x - s)[1] - u[1] * (x - s)[0]) for x in (p, q)]
-    lo, hi = sorted([float(u @ (p - s)), float(u @ (q - s))])
-    if max(off_line) > tol_m or lo > np.hypot(*(t - s)) + tol_m or hi < -tol_m:
-        return None
-    return s + min(lo, 0.0) * u, s + max(hi, float(u @ (t - s))) * u
-
-
-def track_segments(track: np.ndarray, tol_m: float = 0.005) -> list[tuple[np.ndarray, ...]]:
-    """A piecewise-straight track (T, 2) as straight segments that each cover its path once.
-
-    A shuttle or a loop passes the same line many times; drawn as one dashed polyline its
-    passes' dashes fall out of step and the line looks solid. Halts are dropped, the track is
-    cut where its direction turns, and collinear overlapping pieces are merged.
-    """
-    moving = np.r_[True, np.hypot(*np.diff(track, axis=0).T) > 1e-9]
-    points = track[moving]
-    if len(points) < 2:
-        return []
-    steps = np.diff(points, axis=0)
-    turns = np.abs(wrap_angle(np.diff(np.arctan2(steps[:, 1], steps[:, 0])))) > 1e-3
-    ends = np.r_[0, np.flatnonzero(turns) + 1, len(points) - 1]
-    segments: list[tuple[np.ndarray, ...]] = []
-    for p, q in zip(points[ends[:-1]], points[ends[1:]], strict=True):
-        for k, (s, t) in enumerate(segments):
-            if (merged := _merged(s, t, p, q, tol_m)) is not None:
-                segments[k] = merged
-                break
-        else:
-            segments.append((p, q))
-    return segments
-
-
-def _draw_mover(ax: Axes, track: np.ndarray, radius_m: float) -> None:
-    """A mover's track dashed, its hull at the start, an arrow from there the way it first went."""
-    for segment in track_segments(track):
-        ax.plot(*np.transpose(segment), ls=(0, (4, 2)), lw=0.9, color=MOVER, zorder=2)
-    ax.add_patch(Circle(track[0], radius_m, fc="none", ec=MOVER, lw=0.9, hatch="////"))
-    away = np.flatnonzero(np.hypot(*(track - track[0]).T) >= 2 * radius_m)
-    if away.size:
-        ax.annotate(
-            "",
-            track[away[0]],
-            track[0],
-            zorder=4,
-            arrowprops={"arrowstyle": "-|>", "color": MOVER, "lw": 1.2},
-        )
-
-
-def _draw_scene(ax: Axes, scene: Scene) -> None:
-    """Tank outline, obstacles, movers (dashed track, hull at its start), starts and targets."""
-    xmin, ymin, xmax, ymax = scene.bounds
-    ax.add_patch(Rectangle((xmin, ymin), xmax - xmin, ymax - ymin, fill=False, lw=1.5, ec=TANK))
-    for x, y, r in scene.circles:
-        ax.add_patch(Circle((x, y), r, fc=OBSTACLE, ec="#6E6454", lw=0.6))
-    for corners in scene.boxes:
-        ax.add_patch(Polygon(corners, closed=True, fc=OBSTACLE, ec="#6E6454", lw=0.6))
-    for track, radius in zip(scene.movers, scene.mover_radius, strict=True):
-        _draw_mover(ax, track, radius)
-    ax.plot(*scene.targets.T, "*", ms=10, mfc="#FFD23F", mec="black", mew=0.6, zorder=5)
-    ax.plot(*scene.starts.T, "o", ms=4.5, mfc="white", mec="black", mew=1.0, zorder=6)
-    ax.set_xlim(xmin - 0.05, xmax + 0.05)
-    ax.set_ylim(ymin - 0.05, ymax + 0.05)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-
-
-def _draw_paths(ax: Axes, trajectories, reached, colour: str, alpha: float = 1.0) -> None:
-    """The robots' paths, each ending in a cross where a robot did not reach its target."""
-    for traj, arrived in zip(trajectories, reached, strict=True):
-        ax.plot(traj.x_m, traj.y_m, color=colour, alpha=alpha, lw=1.0, zorder=3)
-        if not arrived:
-            ax.plot(traj.x_m[-1], traj.y_m[-1], "x", color=colour, alpha=alpha, ms=4, zorder=4)
-
-
-def _scene_legend(fig: Figure, colours: dict[str, str], agents: Sequence[str], movers: bool):
-    """Agents' colours and the markers of start, target, not arrived and mover, below the axes."""
-    handles = [Line2D([], [], color=colours[a], label=a) for a in agents]
-    handles += [
-        Line2D([], [], ls="", marker="o", mfc="white", mec="black", label="start"),
-        Line2D([], [], ls="", marker="*", ms=8, mfc="#FFD23F", mec="black", label="target"),
-        Line2D([], [], ls="", marker="x", color="black", label="not arrived"),
-    ]
-    if movers:
-        handles.append(Patch(fc="none", ec=MOVER, hatch="////", label="moving obstacle"))
-    fig.legend(handles=handles, loc="outside lower center", ncols=4)
-
-
-def trajectory_figure(label: str, runs: pd.DataFrame, data: dict) -> Figure | None:
-    """Paths of one condition's episodes (``runs`` rows with a key in ``data``); None if none.
-
-    A fixed layout (``same_layout``) shows every seed's paths faintly; otherwise the scene of
-    the first seed and the paths of that seed. Mover tracks are the longest episode's.
-    """
-    runs = runs[runs["key"].isin(data)]
-    if runs.empty:
-        return None
-    fixed = same_layout([data[key][0] for key in runs["key"]])
-    if not fixed:
-        runs = runs[runs["seed"] == runs["seed"].min()]
-    scene = max((data[key][0] for key in runs["key"]), key=lambda s: s.movers.shape[1])
-    xmin, ymin, xmax, ymax = scene.bounds
-    height_in = (COLUMN_WIDTH_IN - 0.5) * (ymax - ymin) / (xmax - xmin) + 1.1
-    fig = Figure(figsize=(COLUMN_WIDTH_IN, height_in), layout="constrained")
-    ax = fig.add_subplot()
-    _draw_scene(ax, scene)
-    agents = agent_order(runs["agent"].unique())
-    colours = agent_colours(agents)
-    seeds = runs["seed"].nunique()
-    alpha = OVERLAY_ALPHA if seeds > 1 else 1.0
-    for run in runs.itertuples(index=False):
-        _draw_paths(ax, data[run.key][1], run.reached, colours[run.agent], alpha)
-    first = _value(runs["seed"].iloc[0])
-    ax.set_title(f"{label}: {seeds} seeds overlaid" if seeds > 1 else f"{label}: seed {first}")
-    _scene_legend(fig, colours, agents, movers=len(scene.movers) > 0)
-    return fig
 
 
 def _bars(ax: Axes, summary: pd.DataFrame, metric: str, reference: str | None = None) -> None:

@@ -9,7 +9,7 @@ import pytest
 
 import agents
 import sandbox
-from experiments import figures, tables
+from experiments import figure_style, figures, tables, trajectory_figure
 from experiments.episode import run_episode
 
 SEEDS = (0, 1, 2)
@@ -86,7 +86,7 @@ def test_sweep_figure_only_for_a_key_with_two_values(speed_sweep, obstacle_sweep
 def paths_drawn(fig) -> list:
     """The robot paths on a trajectory figure: lines in an agent's colour."""
     (ax,) = fig.axes
-    colours = set(figures.AGENT_COLOURS.values())
+    colours = set(figure_style.AGENT_COLOURS.values())
     return [line for line in ax.lines if line.get_color() in colours and len(line.get_xdata()) > 1]
 
 
@@ -94,11 +94,13 @@ def test_fixed_layout_overlays_every_seed_faintly(speed_sweep):
     episodes, _, data = speed_sweep
     runs = figures.episode_runs(episodes)
     condition = runs[runs["obstacle_speed"] == 0.1]
-    assert figures.same_layout([data[key][0] for key in condition["key"]])  # start jitter only
-    fig = figures.trajectory_figure("front", condition, data)
+    assert trajectory_figure.same_layout(
+        [data[key][0] for key in condition["key"]]
+    )  # start jitter only
+    fig = trajectory_figure.trajectory_figure("front", condition, data)
     lines = paths_drawn(fig)
     assert len(lines) == len(AGENTS) * len(SEEDS)
-    assert {line.get_alpha() for line in lines} == {figures.OVERLAY_ALPHA}
+    assert {line.get_alpha() for line in lines} == {trajectory_figure.OVERLAY_ALPHA}
     assert "3 seeds overlaid" in fig.axes[0].get_title()
 
 
@@ -106,8 +108,8 @@ def test_layout_drawn_per_seed_shows_the_first_seed_of_every_agent(obstacle_swee
     episodes, _, data = obstacle_sweep
     runs = figures.episode_runs(episodes)
     condition = runs[runs["obstacles"] == 4]
-    assert not figures.same_layout([data[key][0] for key in condition["key"]])
-    fig = figures.trajectory_figure("front, 4 obstacles", condition, data)
+    assert not trajectory_figure.same_layout([data[key][0] for key in condition["key"]])
+    fig = trajectory_figure.trajectory_figure("front, 4 obstacles", condition, data)
     lines = paths_drawn(fig)
     assert len(lines) == len(AGENTS)
     first = data[f"obstacles=4,scenario=front/basic/{SEEDS[0]}"][1][0]
@@ -146,7 +148,7 @@ def test_a_shuttle_track_is_one_segment_drawn_once():
     leg = np.linspace(0.0, 1.0, 11)[:, None]
     halt = np.repeat(a[None], 4, axis=0)
     track = np.concatenate([halt, a + leg * (b - a), b + leg[1:] * (a - b), a + leg[1:5] * (b - a)])
-    ((start, end),) = figures.track_segments(track)
+    ((start, end),) = trajectory_figure.track_segments(track)
     assert np.allclose(start, a) and np.allclose(end, b)
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0], [1, 0]], dtype=float)
-    assert len(figures.track_segments(square)) == 4
+    assert len(trajectory_figure.track_segments(square)) == 4
