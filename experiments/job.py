@@ -131,9 +131,8 @@ def check(cfg: DictConfig, scenario: str) -> None:
         raise ConfigError(
             f"correction={correction!r} is unknown; choose one of {sorted(CORRECTIONS)}"
         )
-    env = make_env(cfg, scenario)
+    make_env(cfg, scenario).close()
     make_controllers(cfg, 1)
-    env.close()
 
 
 def condition(env) -> dict[str, Any]:
@@ -162,16 +161,18 @@ def run_episodes(
     """
     seeds = _seeds(cfg)
     env = make_env(cfg, scenario, render_mode="rgb_array" if frames is not None else None)
-    controllers = make_controllers(cfg, len(env.possible_agents))
     rows, episodes = [], []
-    for k, seed in enumerate(seeds):
-        episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
-        head = {**condition(env), "variant": cfg.get("variant") or "", "agent": cfg.agent.label}
-        rows += [{**head, **row} for row in episode.rows]
-        episodes.append(episode)
-        if on_episode is not None:
-            on_episode(k + 1, len(seeds))
-    env.close()
+    try:
+        controllers = make_controllers(cfg, len(env.possible_agents))
+        for k, seed in enumerate(seeds):
+            episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
+            head = {**condition(env), "variant": cfg.get("variant") or "", "agent": cfg.agent.label}
+            rows += [{**head, **row} for row in episode.rows]
+            episodes.append(episode)
+            if on_episode is not None:
+                on_episode(k + 1, len(seeds))
+    finally:
+        env.close()
     return sort_rows(pd.DataFrame(rows)), episodes
 
 

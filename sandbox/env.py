@@ -130,6 +130,8 @@ class SURParallelEnv(ParallelEnv):
         self.render_mode, self.render_size = render_mode, render_size
         self.period_s = _positive(settings, "control_period_s", float)
         self.substeps = _positive(settings, "substeps", int)
+        self._slop_m = _positive(settings, "collision_slop_m", float)
+        self._iterations = _positive(settings, "solver_iterations", int)
         self.max_time_s = _positive(settings, "max_time_s", float)
         if max_cycles is not None:
             self.max_time_s = (
@@ -191,7 +193,16 @@ class SURParallelEnv(ParallelEnv):
     def _make_world(self, rng: np.random.Generator) -> World:
         spec = scenarios.build(self.scenario, rng, self.robot.radius_m)
         seed = int(rng.integers(2**63))
-        return World(spec, self.robot, self.sonar_params, seed, self.period_s, self.substeps)
+        return World(
+            spec,
+            self.robot,
+            self.sonar_params,
+            seed,
+            self.period_s,
+            self.substeps,
+            self._slop_m,
+            self._iterations,
+        )
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         """A new episode; with ``seed`` it is the same episode, to the last bit, every time."""

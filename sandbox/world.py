@@ -81,6 +81,8 @@ class World:
         seed: int | None = None,
         control_period_s: float = 0.1,
         substeps: int = 5,
+        collision_slop_m: float = 0.001,
+        solver_iterations: int = 20,
     ):
         self.spec = spec
         self.robot = robot
@@ -90,9 +92,10 @@ class World:
         self._ticks = 0  # sub-steps taken; time is derived from it so it never drifts
         self.hydro = Hydrodynamics(robot, self.dt, spec.current_m_s)
         self.space = pymunk.Space()
-        # A world in metres: 1 mm of allowed overlap instead of pymunk's 10 cm default.
-        self.space.collision_slop = 0.001
-        self.space.iterations = 20
+        # A world in metres (defaults as in conf/env/default.yaml): 1 mm of allowed overlap, not
+        # pymunk's 10 cm default.
+        self.space.collision_slop = collision_slop_m
+        self.space.iterations = solver_iterations
         self._labels: dict[pymunk.Shape, tuple[int, int]] = {}
         self._segments = self._add_tank(spec.bounds)
         self._segments += self._add_obstacles(spec.obstacles)

@@ -2,6 +2,9 @@
 control_period_s: 0.1            # one env step = the sonar interval (Sec. 2.3)
 substeps: 5                      # physics sub-steps per control period: 20 ms keeps a robot at
                                  # top speed within 2 mm and a 0.3 m/s mover within 6 mm per step
+collision_slop_m: 0.001          # overlap pymunk allows before pushing bodies apart (m); its
+                                 # default of 0.1 is for worlds in pixels
+solver_iterations: 20            # pymunk contact solver iterations per physics step
 max_time_s: 120.0                # truncation; the basic controller needs under 60 s in the paper
 arrival_tolerance_m: 0.05        # a robot whose centre is this close to its target has arrived
 terminate_on_collision: false    # true: a contact ends that robot's episode
