@@ -192,3 +192,17 @@ def test_every_agent_builds_from_a_composed_condition(agent):
     (controller,) = job.make_controllers(cfg, 1)
     if hasattr(controller, "pilot"):  # tuned on the condition's robot, not the default one
         assert controller.pilot.constants[-2] == pytest.approx(4 * 0.2)
+
+
+@pytest.mark.slow
+def test_the_ray_launcher_writes_the_same_rows_as_the_basic_one(tmp_path):
+    pytest.importorskip("hydra_plugins.hydra_ray_launcher", reason="pip install -e '.[ray]'")
+    rows = {}
+    for name in ("basic", "ray"):
+        args = ["seeds=2", "env.max_time_s=20", f"hydra/launcher={name}"]
+        if name == "ray":
+            args.append("+hydra.launcher.ray.init.num_cpus=2")
+        done = sweep(tmp_path, *args, f"hydra.sweep.dir={name}")
+        assert done.returncode == 0, done.stderr
+        rows[name] = (tmp_path / name / "episodes.csv").read_bytes()
+    assert rows["ray"] == rows["basic"]
