@@ -3,13 +3,21 @@
 The paper compares against a basic method it does not define (PAPER_NOTES). This stand-in uses
 the paper's own safety distances as thresholds on the sonar readings: ahead (beams L2, R1)
 D = R + R_r of Eq. 13, beside (beams L1, R2) D = R (1 - cos theta) + R_r of Eq. 14, each plus
-the distance run in one 100 ms read interval. The paper measures D from the robot's centre; we
-apply it to the readings, which are measured from the hull, so the switch keeps one hull radius
-of margin (with the bare d_o = R, a robot meeting a 5 cm/s mover head-on has 1 s left to
-turn). While every beam is clear it heads straight for the target at cruise speed; as soon as
-one beam reads inside its threshold it turns away from the nearer side by a fixed angle at
-reduced speed, and it switches back the moment the beams clear. Having no memory and no
-hysteresis, it dithers at the threshold, which is the jitter the paper reports.
+the distance run in one 100 ms read interval (``guidance.safety_distances_m``; with the bare
+d_o = R, a robot meeting a 5 cm/s mover head-on has 1 s left to turn). While every beam is
+clear it heads straight for the target at cruise speed; as soon as one beam reads inside its
+threshold it turns away from the nearer side at ``avoid_speed``, and it switches back the
+moment the beams clear. Having no memory and no hysteresis, it dithers at the threshold, which
+is the jitter the paper reports.
+
+How far it turns away is ``avoid_turn_deg`` against ``avoid_reference``:
+
+- ``heading`` (default): it asks for a turn of ``avoid_turn_deg`` from its current heading at
+  every read. Above top yaw rate / heading gain (24 deg with the default pilot) that only ever
+  asks for the top yaw rate, so it turns at full rate while avoiding; smaller angles turn slower.
+- ``target``: it heads ``avoid_turn_deg`` to the free side of the target's bearing, and never
+  turns towards the nearer side (if that course lies on the obstacle's side, it holds its
+  heading). The angle acts whatever its size: 45 deg settles on a course 45 deg off the line.
 """
 
 from __future__ import annotations
@@ -19,8 +27,11 @@ from typing import Any
 
 import numpy as np
 
-from agents.guidance import GuidanceController
+from agents.guidance import GuidanceController, safety_distances_m
 from sandbox import contract
+from sandbox.params import ConfigError
+
+AVOID_REFERENCES = ("heading", "target")
 
 
 class BasicController(GuidanceController):
@@ -35,15 +46,21 @@ class BasicController(GuidanceController):
         avoid_turn_deg: float,
         avoid_speed: float,
         cruise_speed: float,
+        avoid_reference: str = "heading",
         robot: str | dict = "sur",
         sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
     ):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
-        hull = self.hull_radius_m
-        self.front_m = turning_radius_m + hull + lag_m  # Eq. 13
-        self.side_m = turning_radius_m * (1 - math.cos(math.radians(side_turn_deg))) + hull + lag_m
+        if avoid_reference not in AVOID_REFERENCES:
+            raise ConfigError(
+                f"avoid_reference={avoid_reference!r} is unknown; choose one of {AVOID_REFERENCES}"
+            )
+        self.front_m, self.side_m = safety_distances_m(
+            turning_radius_m, side_turn_deg, self.hull_radius_m, lag_m
+        )
         self.avoid_turn = math.radians(avoid_turn_deg)
+        self.avoid_reference = avoid_reference
         self.avoid_speed, self.cruise_speed = avoid_speed, cruise_speed
 
     def avoiding(self, readings: np.ndarray) -> bool:
@@ -58,6 +75,14 @@ class BasicController(GuidanceController):
         if not self.avoiding(readings):
             return self.pilot.command(float(obs[contract.ALPHA]), self.cruise_speed, obs)
         l1, l2, r1, r2 = readings
-        left, right = min(l1, l2), min(r1, r2)
-        turn = -self.avoid_turn if left <= right else self.avoid_turn  # away from the nearer side
-        return self.pilot.command(turn, self.avoid_speed, obs)
+        away = -1.0 if min(l1, l2) <= min(r1, r2) else 1.0  # turn right (-) from a nearer left
+        return self.pilot.command(
+            self.avoid_theta(away, float(obs[contract.ALPHA])), self.avoid_speed, obs
+        )
+
+    def avoid_theta(self, away: float, alpha_rad: float) -> float:
+        """Heading change (rad, CCW > 0) while avoiding; ``away`` is -1 to turn right, +1 left."""
+        if self.avoid_reference == "heading":
+            return away * self.avoid_turn
+        theta = math.remainder(alpha_rad + away * self.avoid_turn, math.tau)
+        return min(theta, 0.0) if away < 0 else max(theta, 0.0)  # never towards the nearer side

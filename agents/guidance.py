@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -10,6 +11,21 @@ from agents.base import Controller
 from agents.pilot import Pilot
 from sandbox import contract
 from sandbox.params import robot_from, sonar_from
+
+
+def safety_distances_m(
+    turning_radius_m: float, side_turn_deg: float, hull_radius_m: float, lag_m: float
+) -> tuple[float, float]:
+    """Eq. 13 (obstacle ahead) and Eq. 14 (obstacle beside) safety distances, each plus the
+    distance run in one read interval (m).
+
+    The paper measures D from the robot's centre; we apply it to sonar readings, which are
+    measured from the hull, so each keeps one hull radius of margin. With R = 0.158 m, a 60 deg
+    turn, the 0.155 m hull and a 1.5 cm lag they are 0.328 m and 0.249 m.
+    """
+    front = turning_radius_m + hull_radius_m + lag_m
+    side = turning_radius_m * (1 - math.cos(math.radians(side_turn_deg))) + hull_radius_m + lag_m
+    return front, side
 
 
 class GuidanceController(Controller):

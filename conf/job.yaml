@@ -8,6 +8,8 @@ defaults:
   - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
   - scenario: random             # front | side | random | multi (conf/scenario)
   - agent: fuzzy                 # fuzzy | basic | apf | random | external (conf/agent)
+  - reading: paper               # how the paper's conflicting sentences are read (conf/reading):
+                                 # paper | previous | constant | proportional | no_gate | crossing | basic_target
   - _self_
 
 env:

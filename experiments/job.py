@@ -47,11 +47,11 @@ log = logging.getLogger(__name__)
 
 CONDITION = DEFAULT_KEYS
 """Condition columns: scenario name, static obstacle count, obstacle speed (m/s; 0 without
-movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked; then
-``variant``, the job's other overrides (``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``),
+movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked; the
+``reading`` (conf/reading) the job ran under; then ``variant``, the job's other overrides (``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``),
 so that conditions those keys tell apart are never pooled."""
 
-SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots"}
+SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots", "reading"}
 """Overrides the condition columns or the agent label already show."""
 
 NOT_CONDITIONS = {
@@ -166,7 +166,9 @@ def run_episodes(
         controllers = make_controllers(cfg, len(env.possible_agents))
         for k, seed in enumerate(seeds):
             episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
-            head = {**condition(env), "variant": cfg.get("variant") or "", "agent": cfg.agent.label}
+            reading = cfg.get("reading", {}).get("name", "")
+            head = {**condition(env), "reading": reading, "variant": cfg.get("variant") or ""}
+            head["agent"] = cfg.agent.label
             rows += [{**head, **row} for row in episode.rows]
             episodes.append(episode)
             if on_episode is not None:

@@ -23,7 +23,7 @@ import pandas as pd
 from experiments import stats
 from experiments.metrics import REACHED_ONLY, safe_ratio
 
-DEFAULT_KEYS = ("scenario", "obstacles", "obstacle_speed", "robots", "noise", "variant")
+DEFAULT_KEYS = ("scenario", "obstacles", "obstacle_speed", "robots", "noise", "reading", "variant")
 """Columns that define a condition of the sweep, in table order."""
 
 IDENTITY = ("agent", "seed", "robot")

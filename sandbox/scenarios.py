@@ -6,6 +6,11 @@ the config says (the paper's front and side experiments), ``random`` draws a sol
 field and, unless given, a start and target per seed (the paper's Fig. 8), and ``ring`` puts
 several robots on a ring with crossing paths. A new scenario is a new YAML, and only a new kind
 of layout needs a new builder here.
+
+Two keys serve the reproduction's variants: ``mover_variants`` (a dict of mover lists) with
+``mover_variant`` naming the one that runs, in place of ``movers`` (the front mover head-on or
+crossing), and, in ``fixed``, ``start_lateral_offset_m``, which moves every start sideways
+from its start-target line (left > 0) before the jitter.
 """
 
 from __future__ import annotations
@@ -124,11 +129,25 @@ def _path_points(movers: list[MoverSpec], spacing_m: float = 0.2) -> list[tuple[
     return points
 
 
+def _mover_entries(cfg) -> list:
+    """The movers' config entries: ``movers``, or ``mover_variants[mover_variant]``."""
+    variants = cfg.get("mover_variants")
+    if not variants:
+        return list(cfg.get("movers", []))
+    name = cfg.get("mover_variant")
+    if name not in variants:
+        raise ConfigError(
+            f"mover_variant={name!r} is unknown in scenario {cfg['name']!r}; "
+            f"choose one of {sorted(variants)}"
+        )
+    return list(variants[name])
+
+
 def _movers(cfg, rng, hull, bounds) -> list[MoverSpec]:
     speed = _number(cfg, "obstacle_speed")
     delay_max = float(cfg.get("jitter", {}).get("mover_delay_s", 0.0))
     movers = []
-    for entry in cfg.get("movers", []):
+    for entry in _mover_entries(cfg):
         params = dict(entry)
         start = _point(params.pop("start"), "movers.start", bounds, 0.0)
         radius = float(params.pop("radius_m", hull))  # another SUR hull by default
@@ -144,6 +163,15 @@ def _current(cfg) -> tuple[float, float]:
     speed = _number(current, "speed_m_s")
     heading = math.radians(_number(current, "heading_deg"))
     return speed * math.cos(heading), speed * math.sin(heading)
+
+
+def _beside(start, target, offset_m: float) -> list[float]:
+    """``start`` moved ``offset_m`` to the left (> 0) of the line from it to ``target``."""
+    x, y = (float(v) for v in start)
+    if offset_m == 0.0:
+        return [x, y]
+    heading = _facing((x, y), target)
+    return [x - offset_m * math.sin(heading), y + offset_m * math.cos(heading)]
 
 
 def _facing(start, target) -> float:
@@ -164,9 +192,10 @@ def fixed(cfg, rng, hull) -> WorldSpec:
         )
     if cfg.get("target") is not None or cfg.get("start") is not None:
         entries = [{**entries[0], **{k: cfg[k] for k in ("start", "target") if cfg.get(k)}}]
+    offset = _number(cfg, "start_lateral_offset_m")
     for i, entry in enumerate(entries):
-        start = _point(entry["start"], f"robots[{i}].start", bounds, hull)
         target = _point(entry["target"], f"robots[{i}].target", bounds, hull)
+        start = _point(_beside(entry["start"], target, offset), f"robots[{i}].start", bounds, hull)
         dx, dy = rng.uniform(-1, 1, 2) * float(jitter.get("start_m", 0.0))
         start = (start[0] + dx, start[1] + dy)
         heading = entry.get("heading_deg")

@@ -110,7 +110,8 @@ def skfuzzy_outputs(table, vz, combine, d_left_cm, d_right_cm, alpha_deg, levels
         sim.compute()
         return sim.output["theta"], sim.output["step"]
     theta, step = np.empty(alpha_deg.shape), np.empty(alpha_deg.shape)
-    right = d_left_cm > d_right_cm
+    tie = (d_left_cm == d_right_cm) & (alpha_deg < 0)  # the target rule: obstacle away from it
+    right = (d_left_cm > d_right_cm) | tie
     for side, pick in zip(SIDES, (~right, right), strict=True):
         if pick.any():
             sim = skfuzzy_simulation(table, vz, (side,), levels)
@@ -271,6 +272,30 @@ def test_head_on_obstacle_with_target_ahead_turns_right_only_when_amended(d_m):
     assert abs(infer_one(d_m, d_m, 0.0, all_rules)[0]) < 1e-12
 
 
+@pytest.mark.parametrize("table", ["mirrored", "amended", "graded"])
+@pytest.mark.parametrize("d_m", [0.2, 0.4, 0.8])
+def test_a_tie_is_broken_by_the_targets_side_so_mirror_images_turn_alike(table, d_m):
+    rules = RuleBase.from_yaml(table)
+    left = infer_one(d_m, d_m, math.radians(45), rules)  # symmetric corridor, target 45 deg left
+    right = infer_one(d_m, d_m, math.radians(-45), rules)
+    assert left[0] == pytest.approx(-right[0], abs=1e-9) and left[1] == pytest.approx(right[1])
+    old = RuleBase.from_yaml(table, tie="left")
+    assert infer_one(d_m, d_m, 0.0, rules) == infer_one(d_m, d_m, 0.0, old)  # alpha = 0: as before
+
+
+def test_the_left_tie_rule_turns_a_corridor_and_its_mirror_image_differently():
+    old = RuleBase.from_yaml("graded", tie="left")  # the earlier rule: the left table fires
+    left, right = (math.degrees(infer_one(0.4, 0.4, a, old)[0]) for a in (0.785, -0.785))
+    assert abs(left) < 0.1 and right == pytest.approx(-45.0, abs=0.1)  # 0 against -45 deg
+    new = RuleBase.from_yaml("graded")
+    assert math.degrees(infer_one(0.4, 0.4, math.radians(45), new)[0]) == pytest.approx(45, abs=0.1)
+
+
+def test_an_unknown_tie_rule_is_a_config_error():
+    with pytest.raises(ConfigError, match="tie='right' is unknown"):
+        RuleBase.from_yaml(tie="right")
+
+
 # --- properties ----------------------------------------------------------------------------
 
 distance_m = st.floats(-0.2, 1.5, allow_nan=False) | st.sampled_from([0.0, 0.4, 0.8, math.inf])
@@ -284,7 +309,7 @@ def test_mirror_symmetry_swapping_sides_and_bearing_negates_theta(
     table, combine, d_left, d_right, alpha
 ):
     if combine == "nearest_side":
-        assume(d_left != d_right)  # a tie always picks the left table
+        assume(d_left != d_right or alpha != 0.0)  # a tie at alpha = 0 picks the left table
     rules = RuleBase.from_yaml(table, combine)
     theta, step = infer_one(d_left, d_right, alpha, rules)
     theta_m, step_m = infer_one(d_right, d_left, -alpha, rules)

@@ -1,4 +1,16 @@
-"""The fuzzy planner as a controller: sonar minima per side and the bearing in, jets out."""
+"""The fuzzy planner as a controller: sonar minima per side and the bearing in, jets out.
+
+Two readings of the paper live here as options (``conf/reading/`` sets them together):
+
+- ``speed_mode``, how the motion step S_a becomes a speed. ``proportional``: S_a / 6 of the
+  cruise speed (open water then flies the VF centroid, about 80 % of it). ``normalised``: S_a
+  over the open-water step (the step the rule base gives with nothing in range and the target
+  ahead), so open water flies the cruise speed and nearer obstacles slow the robot in
+  proportion. ``constant``: the cruise speed always; S_a is then read as a step length only.
+- ``side_gate_m``, how far the side beams (L1 at +90 deg, R2 at -90 deg) count: an echo beyond
+  the gate reads as no echo. None: the full sonar range; ``eq14``: Eq. 14's side safety
+  distance (``guidance.safety_distances_m``, 0.249 m by default); or a number of metres.
+"""
 
 from __future__ import annotations
 
@@ -8,19 +20,21 @@ from typing import Any
 import numpy as np
 
 from agents.fuzzy.inference import infer, infer_one
-from agents.fuzzy.rulebase import RuleBase
+from agents.fuzzy.rulebase import STEP_HI, RuleBase
 from agents.fuzzy.table import ResponseTable
-from agents.guidance import GuidanceController
+from agents.guidance import GuidanceController, safety_distances_m
 from sandbox import contract
 from sandbox.params import ConfigError
 
 INFERENCES = ("exact", "table")
+SPEED_MODES = ("proportional", "normalised", "constant")
+SIDE_BEAMS = (0, 3)  # L1 and R2 among the readings L1, L2, R1, R2
 
 
 class FuzzyController(GuidanceController):
     """d_left = min(L1, L2), d_right = min(R1, R2) and alpha through the Mamdani rule base give
-    a heading change theta and a motion step S_a; the pilot flies theta at S_a x
-    ``speed_per_step`` of the top speed."""
+    a heading change theta and a motion step S_a; the pilot flies theta at the speed that
+    ``speed_mode`` makes of S_a (a fraction of top speed, at most ``cruise_speed``)."""
 
     def __init__(
         self,
@@ -28,8 +42,14 @@ class FuzzyController(GuidanceController):
         table: str = "graded",
         combine: str = "nearest_side",
         vz: str = "VS",
+        tie: str = "target",
         inference: str = "exact",
-        speed_per_step: float = 1 / 6,
+        speed_mode: str = "normalised",
+        cruise_speed: float = 1.0,
+        side_gate_m: float | str | None = "eq14",
+        turning_radius_m: float = 0.158,
+        side_turn_deg: float = 60.0,
+        lag_m: float = 0.015,
         robot: str | dict = "sur",
         sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
@@ -37,13 +57,36 @@ class FuzzyController(GuidanceController):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
         if inference not in INFERENCES:
             raise ConfigError(f"inference={inference!r} is unknown; choose one of {INFERENCES}")
-        self.rules = RuleBase.from_yaml(table=table, combine=combine, vz=vz)
+        if speed_mode not in SPEED_MODES:
+            raise ConfigError(f"speed_mode={speed_mode!r} is unknown; choose one of {SPEED_MODES}")
+        if not 0.0 < cruise_speed <= 1.0:
+            raise ConfigError(f"cruise_speed={cruise_speed!r} must be in (0, 1] (of top speed)")
+        self.rules = RuleBase.from_yaml(table=table, combine=combine, vz=vz, tie=tie)
         self.table = ResponseTable.build(self.rules) if inference == "table" else None
-        self.speed_per_step = speed_per_step
+        self.speed_mode, self.cruise_speed = speed_mode, cruise_speed
+        self.open_water_step = infer_one(self.max_range, self.max_range, 0.0, self.rules)[1]
+        eq14 = safety_distances_m(turning_radius_m, side_turn_deg, self.hull_radius_m, lag_m)[1]
+        self.side_gate_m = _gate(side_gate_m, eq14, self.max_range)
+
+    def speed_fraction(self, step: np.ndarray | float) -> np.ndarray | float:
+        """The speed (fraction of top speed) at which to fly a motion step S_a."""
+        if self.speed_mode == "constant":
+            return self.cruise_speed + 0.0 * np.asarray(step, dtype=float)
+        top_step = self.rules.bounds[STEP_HI]  # 6, the universe's end
+        per_step = 1.0 / (top_step if self.speed_mode == "proportional" else self.open_water_step)
+        return np.minimum(self.cruise_speed, self.cruise_speed * per_step * np.asarray(step))
+
+    def gated(self, readings: np.ndarray) -> np.ndarray:
+        """Readings (..., 4) with side-beam echoes beyond ``side_gate_m`` read as no echo."""
+        readings = np.array(readings, dtype=float)
+        if self.side_gate_m is not None:
+            side = readings[..., SIDE_BEAMS]
+            readings[..., SIDE_BEAMS] = np.where(side > self.side_gate_m, self.max_range, side)
+        return readings
 
     def decide(self, obs: np.ndarray) -> tuple[float, float]:
         """(theta_rad, S_a) for one observation."""
-        l1, l2, r1, r2 = self.sonar(obs)
+        l1, l2, r1, r2 = self.gated(self.sonar(obs)).tolist()
         d_left, d_right = min(l1, l2), min(r1, r2)
         alpha = float(obs[contract.ALPHA])
         if self.table is not None:
@@ -53,7 +96,17 @@ class FuzzyController(GuidanceController):
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Infer theta and S_a and let the pilot fly them."""
         theta, step = self.decide(observation)
-        return self.pilot.command(theta, step * self.speed_per_step, observation)
+        return self.pilot.command(theta, float(self.speed_fraction(step)), observation)
+
+    def same_plan(self, other: FuzzyController) -> bool:
+        """True when ``other`` decides exactly like this controller, by exact inference."""
+        return (
+            self.same_setup(other)
+            and other.rules is self.rules
+            and other.table is None
+            and (other.speed_mode, other.cruise_speed, other.side_gate_m)
+            == (self.speed_mode, self.cruise_speed, self.side_gate_m)
+        )
 
     @classmethod
     def act_many(
@@ -61,18 +114,28 @@ class FuzzyController(GuidanceController):
     ) -> np.ndarray:
         """One batched inference and one batched pilot call for robots configured alike."""
         first = controllers[0]
-        alike = all(
-            first.same_setup(c)
-            and c.rules is first.rules
-            and c.table is None
-            and c.speed_per_step == first.speed_per_step
-            for c in controllers
-        )
-        if not alike:
+        if first.table is not None or not all(first.same_plan(c) for c in controllers):
             return super().act_many(controllers, observations)
         obs = np.asarray(observations)
-        readings = first.sonar_many(obs)
+        readings = first.gated(first.sonar_many(obs))
         d_left = readings[:, :2].min(axis=1)
         d_right = readings[:, 2:].min(axis=1)
         theta, step = infer(d_left, d_right, obs[:, contract.ALPHA], first.rules)
-        return first.pilot.command_many(theta, step * first.speed_per_step, obs)
+        return first.pilot.command_many(theta, first.speed_fraction(step), obs)
+
+
+def _gate(value: float | str | None, eq14_m: float, max_range_m: float) -> float | None:
+    """``side_gate_m`` as metres (None: off), checked."""
+    if value is None:
+        return None
+    if value == "eq14":
+        return eq14_m
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, int | float)
+        or not 0 < value <= max_range_m
+    ):
+        raise ConfigError(
+            f"side_gate_m={value!r} must be null, 'eq14' or a distance in (0, {max_range_m:g}] m"
+        )
+    return float(value)

@@ -20,11 +20,14 @@ slope meets a cut level. No grid is involved: the result equals scikit-fuzzy's t
 when skfuzzy's universes contain every breakpoint (the tests build it that way). If no rule
 fires, the outputs are the YAML's ``if_no_rule_fires`` values (theta 0, S_a 3), never NaN.
 
-``nearest_side`` picks the table on the raw readings before clipping, the left one on a tie.
-A tie includes "both sides clear" (both sonars at their 0.8 m maximum), so in open water the
-left table's FD column steers: the mirrored tables are then not mirror-symmetric (target on
-the left: NL at VF; on the right: PS at VS). ``all_rules`` has no tie to break, and for the
-same reason cannot break a head-on one: with d_left == d_right and alpha = 0 it gives theta = 0.
+``nearest_side`` picks the table on the raw readings before clipping (``pick_side``). A tie
+includes "both sides clear" (both sonars at their 0.8 m maximum) and a symmetric corridor.
+With the ``target`` tie rule the obstacle is read as lying on the side away from the target,
+which keeps the planner mirror-symmetric: theta(d_l, d_r, alpha) = -theta(d_r, d_l, -alpha).
+With the ``left`` rule (and at alpha = 0 under either) the left table fires, so a target 45 deg
+to the left in a corridor gives another turn than one 45 deg to the right. ``all_rules`` has
+no tie to break, and for the same reason cannot break a head-on one: with d_left == d_right
+and alpha = 0 it gives theta = 0.
 """
 
 from __future__ import annotations
@@ -162,11 +165,26 @@ def centroid(sets: np.ndarray, cuts: np.ndarray, fixed_breaks: np.ndarray, if_no
 
 
 @njit(cache=True)
+def pick_side(d_left_cm: float, d_right_cm: float, alpha_deg: float, tie_by_target: bool) -> int:
+    """The table ``nearest_side`` fires: 0 (obstacle on the left) or 1 (on the right).
+
+    The nearer reading decides. On a tie, with ``tie_by_target``, a target on the left (alpha
+    < 0 in the paper's convention) puts the obstacle on the right, and the other way round;
+    at alpha = 0, or without ``tie_by_target``, the left table fires.
+    """
+    if d_left_cm < d_right_cm:
+        return 0
+    if d_left_cm > d_right_cm:
+        return 1
+    return 1 if tie_by_target and alpha_deg < 0.0 else 0
+
+
+@njit(cache=True)
 def infer_paper(
     d_left_cm: float, d_right_cm: float, alpha_deg: float, kernel: tuple
 ) -> tuple[float, float]:
     """(theta_deg, S_a) for one robot in the paper's convention; ``kernel`` = RuleBase.kernel."""
-    all_rules, d_sets, a_sets, t_sets, s_sets, consequents, t_breaks, s_breaks, b = kernel
+    all_rules, d_sets, a_sets, t_sets, s_sets, consequents, t_breaks, s_breaks, b, tie = kernel
     mu_alpha = _fuzzify(clip(alpha_deg, b[ALPHA_LO], b[ALPHA_HI]), a_sets)
     theta_cut = np.zeros(t_sets.shape[0])
     step_cut = np.zeros(s_sets.shape[0])
@@ -176,7 +194,7 @@ def infer_paper(
         _fire(consequents[0], mu_left, mu_alpha, theta_cut, step_cut)
         _fire(consequents[1], mu_right, mu_alpha, theta_cut, step_cut)
     else:
-        side = 0 if d_left_cm <= d_right_cm else 1
+        side = pick_side(d_left_cm, d_right_cm, alpha_deg, tie)
         mu_d = _fuzzify(clip(min(d_left_cm, d_right_cm), b[D_LO], b[D_HI]), d_sets)
         _fire(consequents[side], mu_d, mu_alpha, theta_cut, step_cut)
     theta = centroid(t_sets, theta_cut, t_breaks, b[THETA_IF_NONE])
@@ -199,7 +217,7 @@ def _infer_many(d_left_m, d_right_m, alpha_rad, kernel, theta_rad, step):
 
 
 def default_rules() -> RuleBase:
-    """The default rule base: the graded table, nearest_side, VZ read as VS."""
+    """The default rule base: the graded table, nearest_side, VZ read as VS, ties by target."""
     return RuleBase.from_yaml()
 
 

@@ -10,8 +10,12 @@ Three choices select a rule base (see the YAML for the tables themselves):
   the left one), ``amended`` (mirrored, plus a TF row that steers away) or ``graded``
   (amended, plus a symmetric open-water column and speeds graded by distance; the default).
 - ``combine``: how the two side tables meet. ``nearest_side`` (default) fires the table of the
-  side whose reading is smaller, with d = that reading; on a tie the left table fires, so with
-  the amended and graded tables a head-on obstacle turns the robot right (starboard).
+  side whose reading is smaller, with d = that reading. ``tie`` says which table fires when
+  the two readings are equal (both sides clear, a symmetric corridor, a head-on obstacle):
+  ``target`` (default) reads the obstacle as lying on the side away from the target, so the
+  choice mirrors with the target and the planner is mirror-symmetric; at alpha = 0 exactly, and
+  always with ``left`` (the earlier rule), the left table fires, so with the amended and graded
+  tables a head-on obstacle turns the robot right (starboard).
   ``all_rules`` is one system of 18 rules on (d_left, d_right, alpha), each table reading its
   own side's distance.
 - ``vz``: how to read the printed "VZ", which is not an S_a set: as one of the S_a sets
@@ -31,6 +35,7 @@ import yaml
 from sandbox.params import ConfigError
 
 COMBINE_MODES = ("nearest_side", "all_rules")
+TIE_RULES = ("target", "left")
 SIDES = ("obstacle_left", "obstacle_right")  # index 0 = left table, 1 = right table
 INPUTS = ("d_cm", "alpha_deg")
 OUTPUTS = ("theta_deg", "step")
@@ -53,6 +58,7 @@ class RuleBase:
     table: str
     combine: str
     vz: str
+    tie: str
     d_names: tuple[str, ...]
     alpha_names: tuple[str, ...]
     theta_names: tuple[str, ...]
@@ -79,22 +85,34 @@ class RuleBase:
             self.theta_breaks_deg,
             self.step_breaks,
             self.bounds,
+            self.tie == "target",
         )
 
     @classmethod
     def from_yaml(
-        cls, table: str = "graded", combine: str = "nearest_side", vz: str = "VS"
+        cls,
+        table: str = "graded",
+        combine: str = "nearest_side",
+        vz: str = "VS",
+        tie: str = "target",
     ) -> RuleBase:
-        """Load ``conf/fuzzy/rules.yaml`` and select a table, combine mode and VZ reading."""
-        return _load(table, combine, vz)
+        """Load ``conf/fuzzy/rules.yaml``; select a table, combine mode, VZ reading, tie rule."""
+        return _load(table, combine, vz, tie)
 
     @classmethod
     def from_dict(
-        cls, spec: dict[str, Any], table: str, combine: str = "nearest_side", vz: str = "VS"
+        cls,
+        spec: dict[str, Any],
+        table: str,
+        combine: str = "nearest_side",
+        vz: str = "VS",
+        tie: str = "target",
     ) -> RuleBase:
         """Build from an already parsed rule file (same schema as the YAML)."""
         if combine not in COMBINE_MODES:
             raise ConfigError(f"combine={combine!r} is unknown; choose one of {COMBINE_MODES}")
+        if tie not in TIE_RULES:
+            raise ConfigError(f"tie={tie!r} is unknown; choose one of {TIE_RULES}")
         tables = spec["tables"]
         if table not in tables:
             raise ConfigError(f"table={table!r} is unknown; choose one of {sorted(tables)}")
@@ -130,6 +148,7 @@ class RuleBase:
             table=table,
             combine=combine,
             vz=vz,
+            tie=tie,
             d_names=d_names,
             alpha_names=alpha_names,
             theta_names=theta_names,
@@ -157,8 +176,8 @@ def table_names() -> list[str]:
 
 
 @functools.cache
-def _load(table: str, combine: str, vz: str) -> RuleBase:
-    return RuleBase.from_dict(read_spec(), table, combine, vz)
+def _load(table: str, combine: str, vz: str, tie: str) -> RuleBase:
+    return RuleBase.from_dict(read_spec(), table, combine, vz, tie)
 
 
 def _triangle(abc: Any, where: str) -> np.ndarray:

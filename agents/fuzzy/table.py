@@ -34,6 +34,7 @@ from agents.fuzzy.inference import (
     flat_inputs,
     from_paper,
     infer_paper,
+    pick_side,
     to_paper,
 )
 from agents.fuzzy.rulebase import ALPHA_HI, ALPHA_LO, D_HI, D_LO, RuleBase
@@ -73,14 +74,14 @@ def _trilinear(v, i, fi, k, fk, j, fj):
 @njit(cache=True)
 def _lookup_paper(d_left_cm, d_right_cm, alpha_deg, grid):
     """(theta_deg, S_a) interpolated from the table, paper units."""
-    all_rules, d_lo, d_h, a_lo, a_h, theta, step = grid
+    all_rules, d_lo, d_h, a_lo, a_h, theta, step, tie = grid
     n_d, n_a = theta.shape[1], theta.shape[2]
     j, fj = _cell(alpha_deg, a_lo, a_h, n_a)
     if all_rules:
         i, fi = _cell(d_left_cm, d_lo, d_h, n_d)
         k, fk = _cell(d_right_cm, d_lo, d_h, n_d)
         return _trilinear(theta, i, fi, k, fk, j, fj), _trilinear(step, i, fi, k, fk, j, fj)
-    side = 0 if d_left_cm <= d_right_cm else 1
+    side = pick_side(d_left_cm, d_right_cm, alpha_deg, tie)
     i, fi = _cell(min(d_left_cm, d_right_cm), d_lo, d_h, n_d)
     return _bilinear(theta[side], i, fi, j, fj), _bilinear(step[side], i, fi, j, fj)
 
@@ -160,6 +161,7 @@ class ResponseTable:
             a[1] - a[0],
             self.theta_deg,
             self.step,
+            self.rules.tie == "target",
         )
 
     def infer_one(self, d_left_m: float, d_right_m: float, alpha_rad: float) -> tuple[float, float]:
@@ -202,7 +204,8 @@ class ResponseTable:
             theta, step = self._scipy_interpolators[0]
             return theta(points), step(points)
         points = np.stack([np.clip(np.minimum(d_left, d_right), b[D_LO], b[D_HI]), a], -1)
-        right = d_left > d_right
+        tie = (d_left == d_right) & (alpha < 0.0) & (self.rules.tie == "target")
+        right = (d_left > d_right) | tie  # as pick_side
         (theta_l, step_l), (theta_r, step_r) = self._scipy_interpolators
         theta = np.where(right, theta_r(points), theta_l(points))
         return theta, np.where(right, step_r(points), step_l(points))

@@ -7,6 +7,7 @@ robots:
   - start: [0.3, 1.2]            # m
     target: [1.6, 0.38]          # m
     heading_deg: null            # null = facing the target
+start_lateral_offset_m: 0.0      # moves the start sideways, left of the start-target line > 0 (m)
 obstacles: []
 movers:
   - start: [0.565, 0.323]        # 0.6 m right of the point 45 % along the path
