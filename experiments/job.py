@@ -48,8 +48,9 @@ log = logging.getLogger(__name__)
 CONDITION = DEFAULT_KEYS
 """Condition columns: scenario name, static obstacle count, obstacle speed (m/s; 0 without
 movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was asked; the
-``reading`` (conf/reading) the job ran under; then ``variant``, the job's other overrides (``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``),
-so that conditions those keys tell apart are never pooled."""
+``reading`` (conf/reading) the job ran under; then ``variant``, the job's other overrides
+(``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``), so that conditions those keys tell
+apart are never pooled."""
 
 SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots", "reading"}
 """Overrides the condition columns or the agent label already show."""
