@@ -28,7 +28,7 @@ from experiments.episode import load_episodes
 
 log = logging.getLogger(__name__)
 
-SHOWN = ("n", "success_rate", "time_s_mean", "path_length_m_mean", "min_clearance_m_mean")
+SHOWN = ("n", "success_rate", "time_s_mean", "path_length_m_mean", "min_clearance_obstacles_m_mean")
 """Summary columns printed to the terminal, after the condition keys and agent."""
 
 _failed_sweeps: list[Path] = []

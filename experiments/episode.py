@@ -4,6 +4,11 @@ It steps a PettingZoo env with one controller per robot, records each robot's tr
 that robot's own end (arrival, or the time limit), and turns each into a metric row
 (``experiments.metrics``). Controller seeds derive from the episode seed, so a row depends on
 nothing but the config and the seed.
+
+Clearance is measured apart for obstacles (static ones, movers, other robots) and for the tank
+walls, at every control step: the walls from the tank's bounds, the rest with the world's own
+compiled kernel on its circles and the boxes' edges. ``pass_side`` is read from the recorded
+tracks after the episode.
 """
 
 from __future__ import annotations
@@ -16,7 +21,8 @@ from typing import Any
 import numpy as np
 
 from agents.base import act_all
-from experiments.metrics import Trajectory, episode_metrics
+from experiments.metrics import Trajectory, episode_metrics, pass_side
+from sandbox import raycast
 
 
 @dataclasses.dataclass
@@ -60,6 +66,48 @@ def _scene(world, mover_tracks: np.ndarray) -> Scene:
     )
 
 
+def box_edges(world) -> np.ndarray:
+    """The edges (k, 4: ax, ay, bx, by) of the world's box obstacles, without the tank walls."""
+    from sandbox.shapes import Circle
+
+    edges = [e for o in world.spec.obstacles if not isinstance(o, Circle) for e in o.segments()]
+    return np.array(edges, dtype=float).reshape(-1, 4)
+
+
+def wall_gaps(world) -> np.ndarray:
+    """Each robot's hull-to-wall gap now (m): its distance to the nearest side of the tank."""
+    xmin, ymin, xmax, ymax = world.spec.bounds
+    x, y = world.poses[:, 0], world.poses[:, 1]
+    inside = np.minimum.reduce([x - xmin, xmax - x, y - ymin, ymax - y])
+    return inside - world.robot.radius_m
+
+
+def obstacle_tracks(
+    scene: Scene, samples: list[list[tuple]], robot: int, hull_radius_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Centres (K, T, 2) and radii (K,) of everything robot ``robot`` could meet, per step:
+    static circles, boxes (their circumscribed circle), movers and the other robots (each
+    holding its last position once its episode ended)."""
+    steps = scene.movers.shape[1]  # one sample per control step, as every robot's
+    centres, radii = [], []
+    for x, y, r in scene.circles:
+        centres.append(np.tile([x, y], (steps, 1)))
+        radii.append(r)
+    for corners in scene.boxes:
+        centre = corners.mean(axis=0)
+        centres.append(np.tile(centre, (steps, 1)))
+        radii.append(float(np.hypot(*(corners - centre).T).max()))
+    for track, r in zip(scene.movers, scene.mover_radius, strict=True):
+        centres.append(track)
+        radii.append(r)
+    for j, other in enumerate(samples):
+        if j != robot:
+            xy = np.array([(x, y) for _, x, y, _, _ in other])
+            centres.append(np.vstack([xy, np.repeat(xy[-1:], steps - len(xy), axis=0)]))
+            radii.append(hull_radius_m)
+    return np.array(centres, dtype=float).reshape(-1, steps, 2), np.array(radii, dtype=float)
+
+
 def controller_seed(seed: int, robot: int) -> int:
     """The seed of robot ``robot``'s controller in episode ``seed``."""
     return seed * 1009 + robot
@@ -77,17 +125,24 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
     agents = list(env.possible_agents)
     world = env.world
     samples: list[list[tuple]] = [[] for _ in agents]
-    min_clearance = np.full(len(agents), np.inf)
+    gaps = {"obstacles": np.full(len(agents), np.inf), "walls": np.full(len(agents), np.inf)}
+    edges, hull = box_edges(world), world.robot.radius_m
     last_info = dict(infos)
 
     def record(i: int) -> None:
         x, y, psi, _, _, r = world.robot_states[i]
         samples[i].append((world.time_s, x, y, psi, r))
-        min_clearance[i] = min(min_clearance[i], world.clearance[i])
+
+    def measure(index: list[int]) -> None:
+        """Update the smallest gaps of the robots ``index`` (those still in their episode)."""
+        near = raycast.clearance(world.poses[:, :2], hull, world.circles, edges)
+        for key, now in (("obstacles", near), ("walls", wall_gaps(world))):
+            gaps[key][index] = np.minimum(gaps[key][index], now[index])
 
     movers = [world.mover_states()[:, :2].copy()]
     for i in range(len(agents)):
         record(i)
+    measure(list(range(len(agents))))
     if frames is not None:
         frames.append(env.render())
     while env.agents:
@@ -98,10 +153,12 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
         for agent, i in zip(active, index, strict=True):
             record(i)
             last_info[agent] = infos[agent]
+        measure(index)
         movers.append(world.mover_states()[:, :2].copy())
         if frames is not None:
             frames.append(env.render())
 
+    scene = _scene(world, np.stack(movers, axis=1))
     rows, trajectories = [], []
     for i, agent in enumerate(agents):
         t, x, y, psi, r = (np.array(v) for v in zip(*samples[i], strict=True))
@@ -114,13 +171,22 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
             spec.target,
             reached=info["reached"],
             collisions=info["contacts"],
-            min_clearance_m=float(min_clearance[i]),
+            min_clearance_obstacles_m=_finite(gaps["obstacles"][i]),
+            min_clearance_walls_m=float(gaps["walls"][i]),
             energy_j=float(world.energy_j[i]),
             max_time_s=env.max_time_s,
         )
-        rows.append({"seed": seed, "robot": i, **row})
+        centres, radii = obstacle_tracks(scene, samples, i, hull)
+        reach = env.sonar_params.max_range_m
+        side = pass_side(traj.xy_m, spec.start, spec.target, centres, radii, hull, reach)
+        rows.append({"seed": seed, "robot": i, **row, "pass_side": side})
         trajectories.append(traj)
-    return Episode(rows, trajectories, _scene(world, np.stack(movers, axis=1)))
+    return Episode(rows, trajectories, scene)
+
+
+def _finite(gap: float) -> float:
+    """A gap, NaN when there was nothing to measure it to (inf)."""
+    return float(gap) if np.isfinite(gap) else float("nan")
 
 
 def save_episodes(path: Path, keys: Sequence[str], episodes: Sequence[Episode]) -> None:

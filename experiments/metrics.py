@@ -1,9 +1,12 @@
 """Per-robot-episode metrics: one CSV row of numbers from one robot's trajectory.
 
-The paper reports path length (Fig. 16-17), time to target (Table 4) and the cross-track error
-to the straight start-target line (Fig. 18). The sweep adds what a comparison of controllers
-needs beside those: success, clearance, smoothness (yaw rate, heading changes per metre as
-bench-mr's angle-over-length "AOL", curvature) and energy.
+The paper reports path length (Fig. 16-17), time to target (Table 4) and an error (Fig. 18) that
+the reproduction reads as the deviation between a simulated and a real run of the same seed
+(``trajectory_deviation_m``); the cross-track error to the straight start-target line stays a
+metric of its own. The sweep adds what a comparison of controllers needs beside those:
+success, clearance (to obstacles and to walls, apart), the side the first obstacle was passed
+on (``pass_side``), smoothness (yaw rate, heading changes per metre as bench-mr's
+angle-over-length "AOL", curvature) and energy.
 
 Every name carries its unit. Metrics listed in ``REACHED_ONLY`` describe the way to the target:
 the tables average them over robots that arrived, since the time to target of a robot that
@@ -124,6 +127,61 @@ def _turning(xy_m: np.ndarray, min_step_m: float) -> tuple[float, float]:
     return float(turns.sum()), float(curvature.max())
 
 
+def pass_side(
+    xy_m: np.ndarray,
+    start: ArrayLike,
+    target: ArrayLike,
+    centres_m: np.ndarray,
+    radii_m: np.ndarray,
+    hull_radius_m: float,
+    detect_range_m: float,
+) -> str:
+    """The side on which the robot passed the first obstacle it met: ``"left"``, ``"right"``, or
+    ``""`` if nothing came within ``detect_range_m`` of its hull.
+
+    ``centres_m`` (K, T', 2) holds every obstacle's centre at each sample (T' >= T, a static
+    one repeated), ``radii_m`` (K,) its radius (a box's circumscribed one). The first obstacle
+    met is the nearest one at the first sample where any is within range; at that obstacle's
+    closest approach, the robot passed on its right when the obstacle lay to the robot's left,
+    both seen along the start-to-target direction (a head-on obstacle avoided to starboard is
+    passed on the right). Two runs that are mirror images of each other get opposite sides.
+    """
+    radii = np.asarray(radii_m, dtype=float)
+    if radii.size == 0:
+        return ""
+    centres = np.asarray(centres_m, dtype=float)[:, : len(xy_m)]
+    offsets = centres - xy_m[None]
+    gaps = np.hypot(offsets[..., 0], offsets[..., 1]) - radii[:, None] - hull_radius_m
+    met = np.flatnonzero((gaps < detect_range_m).any(axis=0))
+    if met.size == 0:
+        return ""
+    first = int(np.argmin(gaps[:, met[0]]))
+    closest = int(np.argmin(gaps[first]))
+    line = np.asarray(target, dtype=float) - np.asarray(start, dtype=float)
+    rel = offsets[first, closest]
+    return "right" if line[0] * rel[1] - line[1] * rel[0] > 0 else "left"
+
+
+def by_arc_length(xy_m: np.ndarray, samples: int) -> np.ndarray:
+    """``samples`` points spaced evenly along the path's arc length, first and last included."""
+    steps = np.hypot(*np.diff(xy_m, axis=0).T)
+    s = np.r_[0.0, np.cumsum(steps)]
+    if s[-1] == 0.0:
+        return np.repeat(xy_m[:1], samples, axis=0)
+    grid = np.linspace(0.0, s[-1], samples)
+    return np.column_stack([np.interp(grid, s, xy_m[:, 0]), np.interp(grid, s, xy_m[:, 1])])
+
+
+def trajectory_deviation_m(a_xy_m: np.ndarray, b_xy_m: np.ndarray, samples: int = 501) -> float:
+    """Largest distance between two paths aligned by arc length (m), the Fig. 18 error as the
+    reproduction reads it: each path is resampled at the same fractions of its own length, so
+    their starts meet their starts and their ends their ends, and the points compared are the
+    ones equally far along."""
+    a = by_arc_length(np.asarray(a_xy_m, dtype=float), samples)
+    b = by_arc_length(np.asarray(b_xy_m, dtype=float), samples)
+    return float(np.hypot(*(a - b).T).max())
+
+
 def safe_ratio(numerator: float, denominator: float) -> float:
     """``numerator / denominator``, NaN when the denominator is zero (undefined, not infinite)."""
     return float(numerator) / float(denominator) if denominator != 0 else math.nan
@@ -136,7 +194,8 @@ def episode_metrics(
     *,
     reached: bool,
     collisions: int,
-    min_clearance_m: float,
+    min_clearance_obstacles_m: float,
+    min_clearance_walls_m: float,
     energy_j: float,
     max_time_s: float,
     min_step_m: float = MIN_STEP_M,
@@ -148,7 +207,9 @@ def episode_metrics(
         start, target: the robot's start and target positions (m).
         reached: whether the robot came within its arrival tolerance of the target.
         collisions: number of contacts with walls, obstacles or robots during the episode.
-        min_clearance_m: smallest hull-to-obstacle gap seen (m), as measured by the world.
+        min_clearance_obstacles_m: smallest gap seen between the hull and an obstacle, a mover or
+            another robot (m); inf if there is none.
+        min_clearance_walls_m: smallest gap seen between the hull and a tank wall (m).
         energy_j: thrust work spent (J), as accounted by the world.
         max_time_s: the episode's time limit (s).
         min_step_m: thinning distance for travel directions (see ``_thinned``).
@@ -157,7 +218,8 @@ def episode_metrics(
         ``success`` (reached, without collision, within the time limit), ``reached``,
         ``collisions``, ``time_s`` (time to target if reached, else the episode time),
         ``path_length_m``, ``straight_line_m``, ``path_ratio``, ``final_distance_m`` (to the
-        target), ``min_clearance_m``, ``mean_abs_yaw_rate_rad_s``, ``heading_changes_rad_per_m``
+        target), ``min_clearance_obstacles_m``, ``min_clearance_walls_m``,
+        ``mean_abs_yaw_rate_rad_s``, ``heading_changes_rad_per_m``
         (AOL), ``max_curvature_1_per_m``, ``max_cross_track_m``, ``mean_cross_track_m``,
         ``mean_speed_m_s`` (path length over time) and ``energy_j``. Ratios with a zero
         denominator (no motion, start on the target) are NaN.
@@ -178,7 +240,8 @@ def episode_metrics(
         "straight_line_m": straight_line_m,
         "path_ratio": safe_ratio(path_length_m, straight_line_m),
         "final_distance_m": math.dist(xy_m[-1], np.asarray(target, dtype=float)),
-        "min_clearance_m": float(min_clearance_m),
+        "min_clearance_obstacles_m": float(min_clearance_obstacles_m),
+        "min_clearance_walls_m": float(min_clearance_walls_m),
         "mean_abs_yaw_rate_rad_s": float(np.mean(np.abs(traj.r_rad_s))),
         "heading_changes_rad_per_m": safe_ratio(turning_rad, path_length_m),
         "max_curvature_1_per_m": max_curvature,

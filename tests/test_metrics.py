@@ -12,6 +12,8 @@ from experiments.metrics import (
     Trajectory,
     cross_track_series,
     episode_metrics,
+    pass_side,
+    trajectory_deviation_m,
     wrap_angle,
 )
 
@@ -28,7 +30,8 @@ def trajectory(xy_m, r_rad_s=0.0) -> Trajectory:
 
 
 def metrics(traj, start, target, **overrides):
-    kwargs = dict(reached=True, collisions=0, min_clearance_m=0.2, energy_j=1.5, max_time_s=600.0)
+    kwargs = dict(reached=True, collisions=0, energy_j=1.5, max_time_s=600.0)
+    kwargs |= dict(min_clearance_obstacles_m=0.2, min_clearance_walls_m=0.3)
     return episode_metrics(traj, start, target, **(kwargs | overrides))
 
 
@@ -140,7 +143,8 @@ def test_robot_that_never_moves_gets_nan_ratios_not_warnings():
 
 def test_passthrough_values_and_reached_only_names_are_metric_keys():
     m = metrics(trajectory(straight((0, 0), (1, 0))), (0, 0), (1, 0), collisions=2)
-    assert (m["collisions"], m["min_clearance_m"], m["energy_j"]) == (2, 0.2, 1.5)
+    assert (m["collisions"], m["min_clearance_obstacles_m"], m["energy_j"]) == (2, 0.2, 1.5)
+    assert m["min_clearance_walls_m"] == 0.3
     assert set(REACHED_ONLY) <= set(m)
 
 
@@ -184,3 +188,30 @@ def test_metrics_do_not_depend_on_where_the_tank_is_or_how_it_is_turned(angle, s
     there = metrics(trajectory(moved(path)), moved(start), moved(target))
     for name, value in here.items():
         assert there[name] == pytest.approx(value, rel=1e-6, abs=1e-9), name
+
+
+def test_pass_side_names_the_side_of_the_first_obstacle_met_and_mirrors():
+    # straight along +x, then a bump to -y (right) round an obstacle at (1, 0.1)
+    x = np.linspace(0.0, 2.0, 201)
+    y = -0.3 * np.exp(-(((x - 1.0) / 0.2) ** 2))
+    path = np.column_stack([x, y])
+    centres = np.tile([[1.0, 0.1]], (len(x), 1))[None]
+    radii = np.array([0.155])
+    side = pass_side(path, (0, 0), (2, 0), centres, radii, 0.155, 0.8)
+    assert side == "right"  # the obstacle lay on the robot's left: it went by on the right
+    mirrored = pass_side(path * [1, -1], (0, 0), (2, 0), centres * [1, -1], radii, 0.155, 0.8)
+    assert mirrored == "left"
+    far = pass_side(path, (0, 0), (2, 0), centres + np.array([0.0, 5.0]), radii, 0.155, 0.8)
+    assert far == ""  # never within the sonar's range
+    assert pass_side(path, (0, 0), (2, 0), np.zeros((0, len(x), 2)), radii[:0], 0.155, 0.8) == ""
+
+
+def test_trajectory_deviation_aligns_paths_by_arc_length():
+    line = np.column_stack([np.linspace(0, 2, 21), np.zeros(21)])
+    dense = np.column_stack([np.linspace(0, 2, 401), np.zeros(401)])
+    assert trajectory_deviation_m(line, dense) == pytest.approx(0.0, abs=1e-12)  # sampling
+    shifted = line + np.array([0.0, 0.05])
+    assert trajectory_deviation_m(line, shifted) == pytest.approx(0.05)
+    # a detour of height h halfway along: the largest gap is h, where both are half-way along
+    bump = np.array([[0.0, 0.0], [1.0, 0.1], [2.0, 0.0]])
+    assert trajectory_deviation_m(np.array([[0.0, 0.0], [2.0, 0.0]]), bump) == pytest.approx(0.1)

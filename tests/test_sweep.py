@@ -40,13 +40,13 @@ class Boom:
 
 
 def metric_columns() -> list[str]:
-    """The metric columns of an episode row, in order."""
+    """The metric columns of an episode row, in order, then the pass side."""
     traj = Trajectory([0.0, 0.1], [0.0, 0.1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0])
     row = episode_metrics(
-        traj, (0, 0), (1, 0), reached=True, collisions=0, min_clearance_m=1.0, energy_j=0.0,
-        max_time_s=1.0,
+        traj, (0, 0), (1, 0), reached=True, collisions=0, min_clearance_obstacles_m=1.0,
+        min_clearance_walls_m=1.0, energy_j=0.0, max_time_s=1.0,
     )  # fmt: skip
-    return list(row)
+    return [*row, "pass_side"]
 
 
 def sweep(cwd: Path, *args: str, module: str = "experiments.sweep", **env: str):

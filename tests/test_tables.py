@@ -35,7 +35,7 @@ def episodes(seeds=8, obstacles=(20, 30), agents=("fuzzy", "basic", "apf")) -> p
                         "time_s": rng.normal(25.0, 2.0) if reached else 600.0,
                         "path_length_m": stretch * rng.normal(2.2, 0.03),
                         "straight_line_m": 2.1,
-                        "min_clearance_m": rng.uniform(0.05, 0.3),
+                        "min_clearance_obstacles_m": rng.uniform(0.05, 0.3),
                     }
                 )
     return pd.DataFrame(rows)
@@ -67,7 +67,9 @@ def test_summary_matches_a_direct_numpy_recomputation():
     # Time to target: over the robots that arrived; clearance: over all.
     assert row["time_s_mean"] == pytest.approx(arrived["time_s"].mean())
     assert row["time_s_std"] == pytest.approx(np.std(arrived["time_s"], ddof=1))
-    assert row["min_clearance_m_mean"] == pytest.approx(group["min_clearance_m"].mean())
+    assert row["min_clearance_obstacles_m_mean"] == pytest.approx(
+        group["min_clearance_obstacles_m"].mean()
+    )
     ci_low, ci_high = stats.bootstrap_ci(arrived["path_length_m"])
     assert (row["path_length_m_ci_low"], row["path_length_m_ci_high"]) == (ci_low, ci_high)
 
