@@ -99,11 +99,12 @@ def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, st
     return episodes, scenes, failed
 
 
-def write_table(frame: pd.DataFrame, stem: Path) -> None:
-    """``frame`` as ``<stem>.csv``, ``.md`` and ``.tex``."""
+def write_table(frame: pd.DataFrame, stem: Path, shown: pd.DataFrame | None = None) -> None:
+    """``frame`` as ``<stem>.csv``, and ``shown`` (default: ``frame``) as ``.md`` and ``.tex``."""
     job.write_csv(frame, stem.with_suffix(".csv"))
-    stem.with_suffix(".md").write_text(tables.to_markdown(frame))
-    stem.with_suffix(".tex").write_text(tables.to_latex(frame))
+    shown = frame if shown is None else shown
+    stem.with_suffix(".md").write_text(tables.to_markdown(shown))
+    stem.with_suffix(".tex").write_text(tables.to_latex(shown))
 
 
 def figures(folder: Path, episodes: pd.DataFrame, summary: pd.DataFrame, scenes) -> None:
@@ -127,7 +128,7 @@ def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm
         summary = tables.summary(rows)
         comparison = tables.comparison(rows, reference=reference, correction=correction)
         verdicts = tables.verdict(comparison)
-        write_table(summary, sweep_dir / "summary")
+        write_table(summary, sweep_dir / "summary", tables.compact_summary(summary))
         write_table(comparison, sweep_dir / "comparison")
         (sweep_dir / "verdict.txt").write_text("".join(f"{line}\n" for line in verdicts))
         figures(sweep_dir, episodes, summary, scenes)

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Sequence
 
 import pandas as pd
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.text import Text
 
 AGENT_COLOURS = {
     "fuzzy": "#0072B2",  # blue (Okabe-Ito palette: safe for colour-blind readers and in grey)
@@ -70,3 +74,45 @@ def condition_label(keys: Sequence[str], values: Sequence) -> str:
         if not pd.isna(value)
     ]
     return ", ".join(parts) or "all episodes"
+
+
+def wrapped(text: str, width_in: float, size_pt: float = 8.0) -> str:
+    """``text`` broken into lines that fit ``width_in`` inches at ``size_pt`` (a character of
+    DejaVu Sans is about 0.6 em wide on average)."""
+    chars = max(10, int(width_in * 72 / (0.6 * size_pt)))
+    return "\n".join(textwrap.wrap(text, chars)) or text
+
+
+def texts_outside(fig: Figure, tolerance_px: float = 1.0) -> list[str]:
+    """The visible, non-empty texts of ``fig`` (titles, labels, ticks, legends) that do not lie
+    wholly inside it once drawn, as the file would show them."""
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    box = fig.bbox
+    undrawn = {id(label) for label in _tick_labels_off_view(fig)}
+    outside = []
+    for text in fig.findobj(Text):
+        if id(text) in undrawn or not text.get_visible() or not text.get_text().strip():
+            continue
+        extent = text.get_window_extent(renderer)
+        if (
+            extent.x0 < box.x0 - tolerance_px
+            or extent.y0 < box.y0 - tolerance_px
+            or extent.x1 > box.x1 + tolerance_px
+            or extent.y1 > box.y1 + tolerance_px
+        ):
+            outside.append(text.get_text())
+    return outside
+
+
+def _tick_labels_off_view(fig: Figure) -> list[Text]:
+    """Tick labels whose tick lies beyond its axis's view limits: kept as artists, never drawn."""
+    labels = []
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            low, high = sorted(axis.get_view_interval())
+            for tick in [*axis.get_major_ticks(), *axis.get_minor_ticks()]:
+                if not low - 1e-9 <= tick.get_loc() <= high + 1e-9:
+                    labels += [tick.label1, tick.label2]
+    return labels

@@ -207,9 +207,9 @@ def cross_track_figure(runs: pd.DataFrame, data: dict) -> Figure | None:
         ax.set_ylim(bottom=0)
     for ax in axes[len(panels) :]:
         ax.set_visible(False)
-    handles = [Line2D([], [], color=colours[a], label=a) for a in agents]
+    handles = [Line2D([], [], color=colours[a], label=f"{a}: mean") for a in agents]
     handles.append(Patch(color="0.6", alpha=0.4, label=f"{BAND[0]}-{BAND[1]} % of robots"))
-    fig.legend(handles=handles, loc="outside upper center", ncols=len(handles))
+    fig.legend(handles=handles, loc="outside upper center", ncols=min(len(handles), 4))
     return fig
 
 

@@ -1,140 +1,96 @@
 """``python -m experiments.reproduce``: the paper's experiments, and ours beside its numbers.
 
-A sweep like ``experiments.sweep`` (``conf/reproduce.yaml``) over the paper's conditions
-(``conf/condition``: the moving obstacle ahead and on the side with the sonar's noise on, the
-random field with 20 and 30 obstacles) and its two controllers, fuzzy and basic. When it ends,
-the ``Report`` callback writes the sweep's tables and figures and ``report.md``: every number the
-paper reports (``conf/paper/numbers.yaml``) beside our mean, its 95 % CI and whether they differ.
-Any sweep key can be set on the command line, e.g. ``seeds=10`` or ``hydra/launcher=basic``.
+The reproduction is a set of sweeps, the ``parts`` of ``conf/reproduce.yaml``: the reading
+ablation (every ``conf/reading`` x front, side x fuzzy, basic), the random fields of Fig. 8,
+Fig. 18's simulated and real twins, Table 3's mover speeds and two robustness checks of
+``reading=paper``. Every part is checked before any runs (``cli.preflight``: bad input stops
+the whole reproduction with one line), then run as ``python -m experiments.sweep`` into
+``<results>/reproduce/<timestamp>_<pid>/<part>/``, where it writes its own tables and figures.
+When all have ended, ``experiments.report`` writes ``report.md`` and its tables (CSV) in the
+top folder, and ``results/latest`` points there. Command-line overrides (``seeds=10``,
+``hydra/launcher=basic``) go to every part; ``hydra.sweep.dir=<a reproduction's folder>``
+resumes one, each part skipping the jobs that finished.
+Exit status: 0, 1 if a part had a failed job (the report holds the rest), 2 for bad input.
 """
 
 from __future__ import annotations
 
-import math
+import os
+import subprocess
 import sys
+import time
+from importlib import resources
 from pathlib import Path
-from typing import Any
 
-import pandas as pd
+from omegaconf import OmegaConf
 
-from experiments import cli, sweep, tables
-from experiments.callbacks import Aggregate, Outcome
-from experiments.metrics import REACHED_ONLY
-from sandbox.params import ConfigError, load_yaml
+from experiments import callbacks, cli, job, report
+from sandbox.params import ConfigError
 
-COLUMNS = ("scenario", "agent", "metric", "paper", "ours", "ci_low", "ci_high", "n", "differs")
-"""Columns of the report's comparison, before the paper's source."""
+FOLDER_KEY = "hydra.sweep.dir="
+"""The override that names the reproduction's folder (to resume one); not passed to the parts."""
 
 
-def claims(name: str) -> list[dict[str, Any]]:
-    """The paper's numbers, ``conf/paper/<name>.yaml``, each with a ``value`` or ``at_most``."""
-    entries = load_yaml("paper", name).get("claims", [])
-    for entry in entries:
-        if ("value" in entry) == ("at_most" in entry):
-            raise ConfigError(f"paper claim {entry}: give exactly one of value, at_most")
-    return entries
+def settings() -> dict:
+    """``conf/reproduce.yaml`` as a dict."""
+    text = (resources.files("conf") / "reproduce.yaml").read_text()
+    return OmegaConf.to_container(OmegaConf.create(text), resolve=True)
 
 
-def _estimate(row: pd.Series, metric: str) -> tuple[float, float, float, int]:
-    """Our estimate of ``metric`` in a summary row: mean (or rate), CI and sample count."""
-    is_rate = f"{metric}_rate" in row.index
-    centre = row[f"{metric}_rate" if is_rate else f"{metric}_mean"]
-    n = row["n_reached"] if metric in REACHED_ONLY else row["n"]
-    return centre, row[f"{metric}_ci_low"], row[f"{metric}_ci_high"], int(n)
+def top_folder(argv: list[str], name: str) -> tuple[Path, list[str]]:
+    """The reproduction's folder (given by ``hydra.sweep.dir=``, or a new one under the results
+    root, named as every sweep's) and the other overrides."""
+    given = [a for a in argv if a.startswith(FOLDER_KEY)]
+    rest = [a for a in argv if not a.startswith(FOLDER_KEY)]
+    if given:
+        return Path(given[-1][len(FOLDER_KEY) :]).absolute(), rest
+    root = Path(os.environ.get("SUR_RESULTS", "results")).absolute()
+    stamp = time.strftime("%Y-%m-%d_%H-%M-%S")
+    return root / name / f"{stamp}_{os.getpid()}", rest
 
 
-TOLERANCE = 1e-9
-"""Relative slack on a CI's ends: a Wilson CI of 30/30 ends at 1 - 1e-16, not at 1."""
+def part_argv(overrides: list[str], argv: list[str], folder: Path) -> list[str]:
+    """A part's sweep command line: its overrides, the user's, and its folder."""
+    return [*overrides, *argv, f"{FOLDER_KEY}{folder}"]
 
 
-def differs(claim: dict[str, Any], low: float, high: float) -> str:
-    """yes / no (/ partly for a bound inside our CI; n/a without a CI)."""
-    if math.isnan(low) or math.isnan(high):
-        return "n/a"
-    slack = TOLERANCE * max(abs(low), abs(high), 1.0)
-    low, high = low - slack, high + slack
-    if "value" in claim:
-        return "yes" if not low <= claim["value"] <= high else "no"
-    bound = claim["at_most"]
-    return "yes" if low > bound else "no" if high <= bound else "partly"
-
-
-def beside(summary: pd.DataFrame, paper: list[dict[str, Any]]) -> pd.DataFrame:
-    """One row per claim and matching summary row: the paper's number beside ours."""
-    rows = []
-    for claim in paper:
-        match = summary["scenario"] == claim["scenario"]
-        if claim.get("obstacles") is not None:
-            match &= summary["obstacles"] == claim["obstacles"]
-        if claim.get("agent") is not None:
-            match &= summary["agent"] == claim["agent"]
-        for _, row in summary[match].iterrows():
-            ours, low, high, n = _estimate(row, claim["metric"])
-            number = claim.get("value", claim.get("at_most"))
-            field = f" {row['obstacles']}" if row["obstacles"] else ""
-            rows.append(
-                {
-                    "scenario": f"{row['scenario']}{field}",
-                    "agent": row["agent"],
-                    "metric": claim["metric"],
-                    "paper": f"{number:g}" if "value" in claim else f"<= {number:g}",
-                    "ours": ours,
-                    "ci_low": low,
-                    "ci_high": high,
-                    "n": n,
-                    "differs": differs(claim, low, high),
-                    "source": claim["source"],
-                }
+def check(parts: dict[str, list[str]], argv: list[str], top: Path) -> None:
+    """Compose every job of every part and build its env and controller once: bad input stops
+    the reproduction here, before anything runs."""
+    cli.register_resolvers()
+    for name, overrides in parts.items():
+        try:
+            cli.preflight(
+                "sweep",
+                part_argv(overrides, argv, top / name),
+                lambda cfg, choices: job.check(cfg, choices.scenario),
             )
-    return pd.DataFrame(rows, columns=[*COLUMNS, "source"])
+        except ConfigError as error:
+            raise ConfigError(f"{cli.one_line(error)} (part {name})") from None
 
 
-def report_text(outcome: Outcome, paper: list[dict[str, Any]], sweep_dir: Path) -> str:
-    """report.md: ours beside the paper, the controllers compared, failed jobs, the files."""
-    n = len(outcome.episodes)
-    parts = [
-        "# Reproduction of Guo, Li, Guo (2020)",
-        "",
-        f"Sweep `{sweep_dir.parent.name}/{sweep_dir.name}`: {n} robot-episodes "
-        "(`python -m experiments.reproduce`).",
-        "",
-        "## Ours beside the paper",
-        "",
-        "`ours` is our mean (a rate for `success`) with its 95 % CI (bootstrap; Wilson for rates)"
-        " over `n` robot-episodes; time and path are over the robots that reached the target."
-        " The paper ran each group 3 times and gives no spread; its tank numbers come from the"
-        " real robot, ours from the simulation. `differs`: the paper's number lies outside our"
-        " CI (for a bound: our CI lies wholly above it; `partly`: the bound is inside it).",
-        "",
-    ]
-    if outcome.summary.empty:
-        parts.append("No job finished: nothing to compare.")
-    else:
-        parts.append(tables.to_markdown(beside(outcome.summary, paper)))
-        parts += ["## The controllers compared", "", *[f"- {v}" for v in outcome.verdicts]]
-    if outcome.failed:
-        parts += ["", "## Failed jobs", ""]
-        parts += [f"- `{name}`: {error}" for name, error in outcome.failed.items()]
-    parts += ["", "Tables: `summary.md`, `comparison.md`, `episodes.csv`; figures in `figures/`."]
-    return "\n".join(parts) + "\n"
-
-
-class Report(Aggregate):
-    """The sweep's tables and figures, then ``report.md`` against ``conf/paper/<paper>.yaml``."""
-
-    def __init__(
-        self, reference: str = "fuzzy", correction: str = "holm", paper: str = "numbers"
-    ) -> None:
-        super().__init__(reference, correction)
-        self.paper = claims(paper)  # read now: an error here stops the sweep before it starts
-
-    def finish(self, sweep_dir: Path) -> Outcome:
-        outcome = super().finish(sweep_dir)
-        path = sweep_dir / "report.md"
-        path.write_text(report_text(outcome, self.paper, sweep_dir))
-        print(f"report: {path}", flush=True)
-        return outcome
+def run(argv: list[str]) -> int:
+    """Check and run every part, then write the report; the exit status."""
+    config = settings()
+    top, argv = top_folder(argv, config["name"])
+    parts = {name: list(overrides) for name, overrides in config["parts"].items()}
+    check(parts, argv, top)
+    top.mkdir(parents=True, exist_ok=True)
+    status, seconds = {}, {}
+    for name, overrides in parts.items():
+        print(f"reproduce: part {name}: {' '.join(overrides)}", flush=True)
+        start = time.perf_counter()
+        done = subprocess.run(
+            [sys.executable, "-m", "experiments.sweep", *part_argv(overrides, argv, top / name)]
+        )
+        status[name], seconds[name] = done.returncode, time.perf_counter() - start
+        if done.returncode == cli.BAD_INPUT:
+            raise ConfigError(f"part {name} stopped on bad input (see its error above)")
+    path = report.write(top, parts, config, seconds)
+    callbacks.point_link(top.parent.parent / "latest", top)
+    print(f"report: {path}", flush=True)
+    return cli.FAILED if any(code != 0 for code in status.values()) else 0
 
 
 if __name__ == "__main__":
-    cli.main(lambda: sweep.launch("reproduce", sys.argv[1:]))
+    cli.main(lambda: run(sys.argv[1:]))

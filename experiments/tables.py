@@ -157,6 +157,44 @@ def summary(
     return pd.DataFrame(rows)
 
 
+COMPACT = (
+    "success",
+    "time_s",
+    "path_length_m",
+    "min_clearance_obstacles_m",
+    "min_clearance_walls_m",
+    "heading_changes_rad_per_m",
+)
+"""The metrics of ``compact_summary``, in column order."""
+
+
+def compact_summary(summary: pd.DataFrame, metrics: Sequence[str] = COMPACT) -> pd.DataFrame:
+    """``summary`` for reading: the condition keys that vary (and the scenario), ``agent``,
+    ``n``, and each of ``metrics`` as one text cell ``mean [CI low, CI high]`` (a rate for
+    ``success``), three significant digits. The CSV keeps every column."""
+    if summary.empty:
+        return summary
+    keys = condition_keys(summary)
+    shown = [k for k in keys if k == "scenario" or summary[k].nunique(dropna=False) > 1]
+    out = summary[[*shown, "agent", "n"]].copy()
+    for metric in metrics:
+        centre = f"{metric}_rate" if f"{metric}_rate" in summary.columns else f"{metric}_mean"
+        if centre not in summary.columns:
+            continue
+        low, high = summary[f"{metric}_ci_low"], summary[f"{metric}_ci_high"]
+        out[metric] = [_interval(*cell) for cell in zip(summary[centre], low, high, strict=True)]
+    return out
+
+
+def _interval(mean: float, low: float, high: float) -> str:
+    """``mean [low, high]``; the mean alone without a CI, blank without a mean."""
+    if _blank(mean):
+        return ""
+    if _blank(low) or _blank(high):
+        return f"{mean:.3g}"
+    return f"{mean:.3g} [{low:.3g}, {high:.3g}]"
+
+
 def _rate_row(rate: str, ref: pd.DataFrame, other: pd.DataFrame) -> dict:
     """Comparison of one rate: the two proportions and Fisher's exact test."""
     hits_ref, hits_other = int(ref[rate].sum()), int(other[rate].sum())

@@ -21,6 +21,7 @@ from experiments.figure_style import (
     agent_colours,
     agent_order,
     value_text,
+    wrapped,
 )
 from experiments.metrics import wrap_angle
 
@@ -142,7 +143,7 @@ def _scene_legend(fig: Figure, colours: dict[str, str], agents: Sequence[str], m
     ]
     if movers:
         handles.append(Patch(fc="none", ec=MOVER, hatch="////", label="moving obstacle"))
-    fig.legend(handles=handles, loc="outside lower center", ncols=4)
+    fig.legend(handles=handles, loc="outside lower center", ncols=3)
 
 
 def trajectory_figure(label: str, runs: pd.DataFrame, data: dict) -> Figure | None:
@@ -170,6 +171,7 @@ def trajectory_figure(label: str, runs: pd.DataFrame, data: dict) -> Figure | No
     for run in runs.itertuples(index=False):
         _draw_paths(ax, data[run.key][1], run.reached, colours[run.agent], alpha)
     first = value_text(runs["seed"].iloc[0])
-    ax.set_title(f"{label}: {seeds} seeds overlaid" if seeds > 1 else f"{label}: seed {first}")
+    title = f"{label}: {seeds} seeds overlaid" if seeds > 1 else f"{label}: seed {first}"
+    ax.set_title(wrapped(title, COLUMN_WIDTH_IN - 0.3))
     _scene_legend(fig, colours, agents, movers=len(scene.movers) > 0)
     return fig

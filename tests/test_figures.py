@@ -2,10 +2,12 @@
 
 import math
 
+import matplotlib as mpl
 import matplotlib.image as mpimg
 import numpy as np
 import pandas as pd
 import pytest
+from matplotlib.figure import Figure
 
 import agents
 import sandbox
@@ -152,3 +154,30 @@ def test_a_shuttle_track_is_one_segment_drawn_once():
     assert np.allclose(start, a) and np.allclose(end, b)
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0], [1, 0]], dtype=float)
     assert len(trajectory_figure.track_segments(square)) == 4
+
+
+def test_no_text_of_any_figure_falls_outside_it(speed_sweep):
+    episodes, summary, data = speed_sweep
+    runs = figures.episode_runs(episodes)
+    condition = runs[runs["obstacle_speed"] == 0.1]
+    long_label = "front, 0 obstacles, 0.03 m/s, noise=0.005, reading=paper, variant=x"
+    with mpl.rc_context(figure_style.STYLE):
+        made = {
+            "trajectories": trajectory_figure.trajectory_figure(long_label, condition, data),
+            "path_time": figures.path_time_figure(summary),
+            "cross_track": figures.cross_track_figure(runs, data),
+            "sweep": figures.sweep_figure(summary, "obstacle_speed"),
+        }
+        for name, fig in made.items():
+            assert figure_style.texts_outside(fig) == [], name
+    # the check sees a text that sticks out
+    fig = Figure(figsize=(2, 2))
+    fig.text(0.9, 0.5, "a caption far too long for this figure")
+    assert figure_style.texts_outside(fig) == ["a caption far too long for this figure"]
+
+
+def test_the_cross_track_legend_names_the_central_line(speed_sweep):
+    episodes, _, data = speed_sweep
+    fig = figures.cross_track_figure(figures.episode_runs(episodes), data)
+    labels = [t.get_text() for legend in fig.legends for t in legend.get_texts()]
+    assert "fuzzy: mean" in labels and "10-90 % of robots" in labels

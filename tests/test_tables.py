@@ -179,3 +179,19 @@ def test_latex_table_is_booktabs_with_escaped_names():
         r"\bottomrule",
         r"\end{tabular}",
     ]
+
+
+def test_compact_summary_keeps_the_key_metrics_as_mean_and_ci_cells():
+    frame = episodes()
+    full = tables.summary(frame)
+    compact = tables.compact_summary(full)
+    assert list(compact.columns) == [
+        "scenario", "obstacles", "agent", "n", "success", "time_s", "path_length_m",
+        "min_clearance_obstacles_m",
+    ]  # fmt: skip
+    row, source = compact.iloc[0], full.iloc[0]
+    low, high = source["time_s_ci_low"], source["time_s_ci_high"]
+    assert row["time_s"] == f"{source['time_s_mean']:.3g} [{low:.3g}, {high:.3g}]"
+    assert len(compact.columns) < len(full.columns) / 3
+    one_field = tables.compact_summary(full[full["obstacles"] == 20])
+    assert "obstacles" not in one_field.columns  # a key held fixed is not shown
