@@ -105,14 +105,20 @@ def infeasible(claim: dict[str, Any]) -> str | None:
 # --- reading the parts --------------------------------------------------------------------
 
 
-def _csv(path: Path) -> pd.DataFrame:
-    """A part's table, or an empty frame if the part wrote none; blank text cells stay ""."""
+def _csv(path: Path, common: set[str]) -> pd.DataFrame:
+    """A part's table, or an empty frame if the part wrote none; blank text cells stay "", and
+    the overrides every part shares (``common``, the user's) are left out of ``variant``, so
+    that a part's own variants (a start offset) are all it shows."""
     if not path.is_file():
         return pd.DataFrame()
     frame = pd.read_csv(path)
-    for column in ("reading", "variant"):
+    for column in ("reading", "variant", "pass_side"):
         if column in frame.columns:
             frame[column] = frame[column].fillna("")
+    if "variant" in frame.columns:
+        frame["variant"] = [
+            ",".join(p for p in v.split(",") if p and p not in common) for v in frame["variant"]
+        ]
     return frame
 
 
@@ -171,7 +177,7 @@ def sim_vs_real(folder: Path) -> pd.DataFrame:
                 **dict(zip(keys, key, strict=True)),
                 "sim_vs_real_dev_m": deviation,
                 "sim_vs_real_share": deviation / real.straight_line_m,
-                "both_reached": bool(real.reached and twin["reached"]),
+                "same_side": real.pass_side == twin["pass_side"],
                 "max_cross_track_m": real.max_cross_track_m,
             }
         )
@@ -179,18 +185,43 @@ def sim_vs_real(folder: Path) -> pd.DataFrame:
 
 
 def fig18_summary(pairs: pd.DataFrame) -> pd.DataFrame:
-    """Mean and 95 % CI of the Fig. 18 deviations per reading, scenario and agent."""
+    """Mean and 95 % CI of the Fig. 18 deviations per reading, scenario and agent, over every
+    pair and (``same_side_dev_m``) over the pairs that passed on the same side."""
     if pairs.empty:
         return pd.DataFrame()
     out = []
     for (reading, scenario, agent), group in pairs.groupby(["reading", "scenario", "agent"]):
+        same = group[group["same_side"]]
         row = {"reading": reading, "scenario": scenario, "agent": agent, "n": len(group)}
-        for metric in ("sim_vs_real_dev_m", "sim_vs_real_share", "max_cross_track_m"):
-            x = group[metric].to_numpy(dtype=float)
-            row[f"{metric}_mean"] = float(x.mean())
+        row["same_side_rate"] = len(same) / len(group)
+        for metric, x in (
+            ("sim_vs_real_dev_m", group["sim_vs_real_dev_m"]),
+            ("sim_vs_real_share", group["sim_vs_real_share"]),
+            ("same_side_dev_m", same["sim_vs_real_dev_m"]),
+            ("max_cross_track_m", group["max_cross_track_m"]),
+        ):
+            x = x.to_numpy(dtype=float)
+            row[f"{metric}_mean"] = float(x.mean()) if x.size else math.nan
             row[f"{metric}_ci_low"], row[f"{metric}_ci_high"] = stats.bootstrap_ci(x)
         out.append(row)
     return pd.DataFrame(out)
+
+
+def fig18_table(summary: pd.DataFrame) -> pd.DataFrame:
+    """The Fig. 18 summary as text cells, mean [95 % CI]."""
+    if summary.empty:
+        return summary
+    out = summary[["reading", "scenario", "agent", "n"]].copy()
+    out["same side"] = summary["same_side_rate"].map(lambda r: f"{r:.0%}")
+    for metric, header in (
+        ("sim_vs_real_dev_m", "sim-real deviation (m)"),
+        ("sim_vs_real_share", "share of the line"),
+        ("same_side_dev_m", "deviation, same side (m)"),
+        ("max_cross_track_m", "max cross-track, real (m)"),
+    ):
+        cells = zip(*(summary[f"{metric}_{k}"] for k in ("mean", "ci_low", "ci_high")), strict=True)
+        out[header] = [_cell(*c) for c in cells]
+    return out
 
 
 # --- the claims -------------------------------------------------------------------------------
@@ -389,8 +420,8 @@ def table3_table(summary: pd.DataFrame) -> pd.DataFrame:
 # --- the report -------------------------------------------------------------------------------
 
 
-def _load(top: Path, part: str) -> tuple[pd.DataFrame, pd.DataFrame]:
-    return _csv(top / part / "summary.csv"), _csv(top / part / "comparison.csv")
+def _load(top: Path, part: str, common: set[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    return _csv(top / part / "summary.csv", common), _csv(top / part / "comparison.csv", common)
 
 
 def _failed(top: Path, parts: dict[str, list[str]]) -> list[str]:
@@ -406,13 +437,20 @@ def _failed(top: Path, parts: dict[str, list[str]]) -> list[str]:
 
 
 def write(
-    top: Path, parts: dict[str, list[str]], config: dict[str, Any], seconds: dict[str, float]
+    top: Path,
+    parts: dict[str, list[str]],
+    config: dict[str, Any],
+    seconds: dict[str, float],
+    argv: list[str] = (),
 ) -> Path:
-    """Write ``report.md`` and the tables' CSV files into ``top``; the report's path."""
+    """Write ``report.md`` and the tables' CSV files into ``top``; the report's path. ``argv``
+    are the overrides the user gave every part."""
     numbers, statements = paper(config["paper"])
     readings = list(config["readings"])
-    loaded = {name: _load(top, name) for name in parts}
-    pairs = sim_vs_real(top / "fig18") if (top / "fig18").is_dir() else pd.DataFrame()
+    common = set(argv)
+    loaded = {name: _load(top, name, common) for name in parts}
+    fig18_dir = top / "fig18"
+    pairs = sim_vs_real(fig18_dir) if fig18_dir.is_dir() else pd.DataFrame()
     fig18 = fig18_summary(pairs)
     data = {name: summary for name, (summary, _) in loaded.items()} | {"fig18": fig18}
     ablation, ablation_comparison = loaded.get("ablation", (pd.DataFrame(), pd.DataFrame()))
@@ -426,7 +464,8 @@ def write(
     )
     table3 = table3_table(loaded.get("table3", (pd.DataFrame(),))[0])
     beside = _beside(numbers, [loaded[p][0] for p in ("ablation", "fields") if p in loaded])
-    for name, frame in [("claims", claims), ("fig18", fig18), ("robustness", robustness),
+    for name, frame in [("claims", claims), ("fig18", fig18), ("fig18_pairs", pairs),
+                        ("robustness", robustness),
                         ("table3", table3), ("beside", beside)] + [
                         (f"ablation_{s}", f) for s, f in ablations.items()]:  # fmt: skip
         frame.to_csv(top / f"{name}.csv", index=False)
@@ -519,10 +558,12 @@ def _text(top, parts, seconds, claims, ablations, fig18, robustness, table3, bes
         "",
         "Each seed run twice, with ideal sonar in still water and with noisy sonar in a 0.5 cm/s"
         " current across the tank: the largest distance between the two paths aligned by arc"
-        " length, its share of the straight line, and the real run's largest cross-track error"
-        " (kept as a metric; it is not Fig. 18's error, see the claims).",
+        " length (`sim_vs_real_dev_m`), its share of the straight line, the share of pairs that"
+        " passed the mover on the same side (`pass_side`) and their deviation, and the real"
+        " run's largest cross-track error (kept as a metric; it is not Fig. 18's error, see the"
+        " claims).",
         "",
-        md(fig18) if not fig18.empty else "No data.\n",
+        md(fig18_table(fig18)) if not fig18.empty else "No data.\n",
         "## Robustness of reading=paper",
         "",
         "The start moved 0.15 m to either side of its line, the mover at 2 and 5 cm/s instead"

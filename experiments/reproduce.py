@@ -9,7 +9,8 @@ the whole reproduction with one line), then run as ``python -m experiments.sweep
 When all have ended, ``experiments.report`` writes ``report.md`` and its tables (CSV) in the
 top folder, and ``results/latest`` points there. Command-line overrides (``seeds=10``,
 ``hydra/launcher=basic``) go to every part; ``hydra.sweep.dir=<a reproduction's folder>``
-resumes one, each part skipping the jobs that finished.
+resumes one, each part skipping the jobs that finished; ``only=fig18,table3`` runs those parts
+alone.
 Exit status: 0, 1 if a part had a failed job (the report holds the rest), 2 for bad input.
 """
 
@@ -30,6 +31,9 @@ from sandbox.params import ConfigError
 FOLDER_KEY = "hydra.sweep.dir="
 """The override that names the reproduction's folder (to resume one); not passed to the parts."""
 
+ONLY_KEY = "only="
+"""``only=fig18,table3`` runs those parts alone (the report marks the others as not run)."""
+
 
 def settings() -> dict:
     """``conf/reproduce.yaml`` as a dict."""
@@ -47,6 +51,19 @@ def top_folder(argv: list[str], name: str) -> tuple[Path, list[str]]:
     root = Path(os.environ.get("SUR_RESULTS", "results")).absolute()
     stamp = time.strftime("%Y-%m-%d_%H-%M-%S")
     return root / name / f"{stamp}_{os.getpid()}", rest
+
+
+def selected(parts: dict[str, list[str]], argv: list[str]) -> tuple[dict, list[str]]:
+    """The parts ``only=`` keeps (all without it), and the other overrides."""
+    given = [a[len(ONLY_KEY) :] for a in argv if a.startswith(ONLY_KEY)]
+    rest = [a for a in argv if not a.startswith(ONLY_KEY)]
+    if not given:
+        return parts, rest
+    names = [n for n in given[-1].split(",") if n]
+    unknown = [n for n in names if n not in parts]
+    if unknown or not names:
+        raise ConfigError(f"only={given[-1]!r}: choose parts among {sorted(parts)}")
+    return {n: parts[n] for n in parts if n in names}, rest
 
 
 def part_argv(overrides: list[str], argv: list[str], folder: Path) -> list[str]:
@@ -73,7 +90,8 @@ def run(argv: list[str]) -> int:
     """Check and run every part, then write the report; the exit status."""
     config = settings()
     top, argv = top_folder(argv, config["name"])
-    parts = {name: list(overrides) for name, overrides in config["parts"].items()}
+    every = {name: list(overrides) for name, overrides in config["parts"].items()}
+    parts, argv = selected(every, argv)
     check(parts, argv, top)
     top.mkdir(parents=True, exist_ok=True)
     status, seconds = {}, {}
@@ -86,7 +104,7 @@ def run(argv: list[str]) -> int:
         status[name], seconds[name] = done.returncode, time.perf_counter() - start
         if done.returncode == cli.BAD_INPUT:
             raise ConfigError(f"part {name} stopped on bad input (see its error above)")
-    path = report.write(top, parts, config, seconds)
+    path = report.write(top, every, config, seconds, argv)
     callbacks.point_link(top.parent.parent / "latest", top)
     print(f"report: {path}", flush=True)
     return cli.FAILED if any(code != 0 for code in status.values()) else 0
