@@ -52,7 +52,9 @@ readme: $(STAMP)
 	cp results/latest/figures/sweep_obstacles.png results/readme/
 	$(PY) -m experiments.reproduce
 	cp results/latest/report.md results/readme/reproduction_report.md
-	cp results/latest/figures/trajectories_front_*.png results/readme/trajectories_front.png
+	cp results/latest/claims.csv results/readme/reproduction_claims.csv
+	cp results/latest/ablation/figures/trajectories_front_reading_paper.png results/readme/trajectories_front.png
+	cp results/latest/ablation/figures/trajectories_side_reading_paper.png results/readme/trajectories_side.png
 	cp results/latest/figures/path_time.png results/readme/
 	$(PY) -m experiments.sweep experiment=speeds
 	cp results/latest/verdict.txt results/readme/speeds_verdict.txt

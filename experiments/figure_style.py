@@ -67,6 +67,7 @@ def condition_label(keys: Sequence[str], values: Sequence) -> str:
         "obstacles": "{} obstacles",
         "obstacle_speed": "{} m/s",
         "robots": "{} robots",
+        "reading": "reading {}",
     }
     parts = [
         words.get(key, key + "={}").format(value_text(value))

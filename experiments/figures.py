@@ -40,6 +40,7 @@ from experiments.figure_style import (
     agent_colours,
     agent_order,
     condition_label,
+    wrapped,
 )
 from experiments.metrics import Trajectory, cross_track_series
 from experiments.tables import condition_keys
@@ -129,7 +130,12 @@ def _bars(ax: Axes, summary: pd.DataFrame, metric: str, reference: str | None = 
                     fontsize=5.5,
                     color="0.3",
                 )
-    ax.set_xticks(range(len(conditions)), [label for label, _ in conditions])
+    labels = [label for label, _ in conditions]
+    if len(labels) > 4:  # too many to sit side by side: slanted, each ending under its group
+        ax.set_xticks(range(len(labels)), labels, rotation=35, ha="right", fontsize=6)
+    else:
+        width_in = PAGE_WIDTH_IN / max(len(labels), 1) - 0.2
+        ax.set_xticks(range(len(labels)), [wrapped(label, width_in, 7) for label in labels])
     ax.set_xlim(-0.5, len(conditions) - 0.5)
 
 

@@ -469,10 +469,26 @@ def write(
                         ("table3", table3), ("beside", beside)] + [
                         (f"ablation_{s}", f) for s, f in ablations.items()]:  # fmt: skip
         frame.to_csv(top / f"{name}.csv", index=False)
+    _figures(top, _rows(ablation, variant="") if not ablation.empty else ablation, readings)
     text = _text(top, parts, seconds, claims, ablations, fig18, robustness, table3, beside)
     path = top / "report.md"
     path.write_text(text + "".join(f"{line}\n" for line in _failed_section(top, parts)))
     return path
+
+
+def _figures(top: Path, ablation: pd.DataFrame, readings: list[str]) -> None:
+    """``figures/path_time`` of the front and side experiments under ``readings``."""
+    import matplotlib as mpl
+
+    from experiments.figure_style import STYLE
+    from experiments.figures import path_time_figure, save
+
+    shown = ablation[ablation["reading"].isin(readings)] if not ablation.empty else ablation
+    if shown.empty:
+        return
+    (top / "figures").mkdir(exist_ok=True)
+    with mpl.rc_context(STYLE):
+        save(path_time_figure(shown), top / "figures" / "path_time")
 
 
 def _failed_section(top: Path, parts: dict[str, list[str]]) -> list[str]:
