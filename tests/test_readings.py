@@ -156,3 +156,20 @@ def test_a_lateral_start_offset_moves_the_start_across_its_line(scenario):
     assert np.hypot(*shift) == pytest.approx(0.15)
     assert np.dot(shift, line) == pytest.approx(0.0, abs=1e-12)
     assert line[0] * shift[1] - line[1] * shift[0] > 0  # to the left
+
+
+def test_replan_step_holds_a_decision_until_its_step_is_flown():
+    held = agents.make("fuzzy", speed_mode="constant", replan_step_m=0.05)
+    held.reset(seed=0)
+    clear = observation(alpha=0.5, u=0.1)
+    blocked = observation(l2=0.1, alpha=0.5, u=0.1)  # an echo appears after the decision
+    first = held.act(clear)
+    step_m = held.decide(clear)[1] * 0.05  # S_a x 5 cm, about 0.25 m
+    assert np.array_equal(held.act(blocked), first)  # 1 cm flown: the decision holds
+    for _ in range(int(step_m / 0.01)):
+        action = held.act(blocked)
+    assert not np.array_equal(action, first)  # flown its step: decided anew, on the echo
+    every_read = agents.make("fuzzy", speed_mode="constant")
+    assert not np.array_equal(every_read.act(blocked), every_read.act(clear))
+    with pytest.raises(ConfigError, match=r"replan_step_m=0\.05 needs speed_mode=constant"):
+        agents.make("fuzzy", speed_mode="normalised", replan_step_m=0.05)

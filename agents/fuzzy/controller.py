@@ -7,6 +7,10 @@ Two readings of the paper live here as options (``conf/reading/`` sets them toge
   over the open-water step (the step the rule base gives with nothing in range and the target
   ahead), so open water flies the cruise speed and nearer obstacles slow the robot in
   proportion. ``constant``: the cruise speed always; S_a is then read as a step length only.
+  With ``replan_step_m`` (only with ``constant``) a decision holds until the robot has flown
+  S_a x ``replan_step_m`` metres, as in the step-optimal planner of the paper's ref. [16]: the
+  heading change still to make and the distance flown are integrated from the observed yaw
+  rate and surge speed over ``control_period_s``; null (default) decides at every read.
 - ``side_gate_m``, how far the side beams (L1 at +90 deg, R2 at -90 deg) count: an echo beyond
   the gate reads as no echo. None: the full sonar range; ``eq14``: Eq. 14's side safety
   distance (``guidance.safety_distances_m``, 0.249 m by default); or a number of metres.
@@ -50,6 +54,8 @@ class FuzzyController(GuidanceController):
         turning_radius_m: float = 0.158,
         side_turn_deg: float = 60.0,
         lag_m: float = 0.015,
+        replan_step_m: float | None = None,
+        control_period_s: float = 0.1,
         robot: str | dict = "sur",
         sonar: str | dict = "us1000",
         ignore_beyond_target: bool = True,
@@ -67,6 +73,19 @@ class FuzzyController(GuidanceController):
         self.open_water_step = infer_one(self.max_range, self.max_range, 0.0, self.rules)[1]
         eq14 = safety_distances_m(turning_radius_m, side_turn_deg, self.hull_radius_m, lag_m)[1]
         self.side_gate_m = _gate(side_gate_m, eq14, self.max_range)
+        if replan_step_m is not None and (
+            speed_mode != "constant" or not 0.0 < replan_step_m <= 1.0 or control_period_s <= 0
+        ):
+            raise ConfigError(
+                f"replan_step_m={replan_step_m!r} needs speed_mode=constant, a step in (0, 1] m "
+                f"and control_period_s > 0 (got {speed_mode!r}, {control_period_s!r})"
+            )
+        self.replan_step_m, self.period_s = replan_step_m, control_period_s
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        """Forget the decision held (``replan_step_m``)."""
+        self._theta_left, self._step_left_m = 0.0, 0.0
 
     def speed_fraction(self, step: np.ndarray | float) -> np.ndarray | float:
         """The speed (fraction of top speed) at which to fly a motion step S_a."""
@@ -95,8 +114,19 @@ class FuzzyController(GuidanceController):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Infer theta and S_a and let the pilot fly them."""
+        if self.replan_step_m is not None:
+            return self._act_held(observation)
         theta, step = self.decide(observation)
         return self.pilot.command(theta, float(self.speed_fraction(step)), observation)
+
+    def _act_held(self, obs: np.ndarray) -> np.ndarray:
+        """Fly the held decision's remaining turn; decide anew once its step is flown."""
+        self._theta_left -= float(obs[contract.R]) * self.period_s
+        self._step_left_m -= max(float(obs[contract.U]), 0.0) * self.period_s
+        if self._step_left_m <= 0.0:
+            self._theta_left, step = self.decide(obs)
+            self._step_left_m = step * self.replan_step_m
+        return self.pilot.command(self._theta_left, self.cruise_speed, obs)
 
     def same_plan(self, other: FuzzyController) -> bool:
         """True when ``other`` decides exactly like this controller, by exact inference."""
@@ -104,6 +134,7 @@ class FuzzyController(GuidanceController):
             self.same_setup(other)
             and other.rules is self.rules
             and other.table is None
+            and other.replan_step_m is None
             and (other.speed_mode, other.cruise_speed, other.side_gate_m)
             == (self.speed_mode, self.cruise_speed, self.side_gate_m)
         )
@@ -114,7 +145,7 @@ class FuzzyController(GuidanceController):
     ) -> np.ndarray:
         """One batched inference and one batched pilot call for robots configured alike."""
         first = controllers[0]
-        if first.table is not None or not all(first.same_plan(c) for c in controllers):
+        if not all(first.same_plan(c) for c in controllers):
             return super().act_many(controllers, observations)
         obs = np.asarray(observations)
         readings = first.gated(first.sonar_many(obs))

@@ -23,6 +23,9 @@ side_gate_m: ${oc.select:reading.fuzzy.side_gate_m,eq14}   # reading. Side beams
 turning_radius_m: 0.158          # R at top speed (Eq. 13-14), for side_gate_m=eq14
 side_turn_deg: 60.0              # theta of Eq. 14 (the 60 deg between beams), for side_gate_m=eq14
 lag_m: 0.015                     # distance run during one 100 ms read interval (Sec. 2.3), for eq14
+replan_step_m: null              # with speed_mode=constant: hold each decision for S_a x this many metres
+                                 # (ref. [16]'s step-optimal planner; e.g. 0.05); null = decide at every read
+control_period_s: 0.1            # the env's control period (conf/env), to integrate u and r between decisions (s)
 robot: sur                       # robot model the pilot is tuned on (conf/robot)
 sonar: us1000                    # sonar whose max range means "no echo" (conf/sonar)
 ignore_beyond_target: true       # an echo farther than the target is not in the way (our amendment)
