@@ -410,11 +410,21 @@ def _perturbation(label: str, speed: float, variant: str) -> str:
 
 
 def table3_table(summary: pd.DataFrame) -> pd.DataFrame:
-    """Success (no contact, arrived) at Table 3's mover speeds, per scenario, reading, agent."""
+    """Success (arrived, no contact) at Table 3's mover speeds: one row per scenario and speed,
+    one column per reading and agent, as ``hits/n``."""
     if summary.empty:
         return pd.DataFrame()
-    columns = ["scenario", "obstacle_speed", "reading", "agent", "n", "success_rate"]
-    return summary[columns].sort_values(columns[:4], kind="stable", ignore_index=True)
+    rows = []
+    for (scenario, speed), group in summary.groupby(["scenario", "obstacle_speed"], sort=True):
+        row = {"scenario": scenario, "mover (m/s)": speed}
+        first = group["reading"] != "paper"  # reading=paper's columns first, fuzzy before basic
+        ordered = group.assign(first=first).sort_values(["first", "reading", "agent"])
+        for r in ordered.sort_values(
+            ["first", "reading", "agent"], ascending=[True, True, False]
+        ).itertuples():
+            row[f"{r.reading} {r.agent}"] = f"{round(r.success_rate * r.n)}/{r.n}"
+        rows.append(row)
+    return pd.DataFrame(rows)
 
 
 # --- the report -------------------------------------------------------------------------------
@@ -562,8 +572,8 @@ def _text(top, parts, seconds, claims, ablations, fig18, robustness, table3, bes
         md(claims),
         "## Reading ablation",
         "",
-        "Mean [95 % CI] over 30 seeds (time and path over the robots that arrived; success with"
-        " its Wilson CI omitted; clearance = smallest gap to an obstacle, the mover or another"
+        "Mean [95 % CI] over the seeds (time and path over the robots that arrived; success"
+        " rate with its Wilson CI; clearance = smallest gap to the mover, an obstacle or another"
         " robot). The paper's row gives Fig. 16's simulated path and Table 4's tank time.",
         "",
     ]
@@ -589,8 +599,8 @@ def _text(top, parts, seconds, claims, ablations, fig18, robustness, table3, bes
         md(robustness) if not robustness.empty else "No data.\n",
         "## Table 3's mover speeds",
         "",
-        "Success (arrived without contact; an episode ends at its first contact) with the mover"
-        " at the simulated speeds of Table 3, 20-50 cm/s.",
+        "Robots that arrived without contact (an episode ends at its first contact) with the"
+        " mover at the simulated speeds of Table 3, 20-50 cm/s, per reading and agent.",
         "",
         md(table3) if not table3.empty else "No data.\n",
         "## Ours beside the paper (reading=paper)",
