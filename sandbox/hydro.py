@@ -14,13 +14,26 @@ v(dt) = v_inf + (v - v_inf) exp(-dt D / M). That is exact for the paper's linear
 unconditionally stable for any dt, including dt much longer than the 0.058 s yaw time constant,
 where explicit Euler would blow up. The update is handed to pymunk as the constant force that
 produces it, so contacts, which pymunk solves after the velocity update, still act on top.
+
+Two implementations give the same bits: ``Hydrodynamics.forcing``, plain Python for one robot
+at a time (the reference), and ``forcing_all``, one compiled kernel for every robot of a world
+from the batched body records of ``pymunk.batch``. ``forcing_all`` repeats the reference's
+arithmetic operation for operation, so both round alike; the tests compare them bit for bit.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+from numba import njit
+
 from sandbox.params import RobotParams
+
+# Indices of Hydrodynamics.constants, the packed parameters the kernel reads.
+DT, MASS, INERTIA, LIN, QUAD, YAW_LIN, YAW_QUAD, CX, CY, DECAY, YAW_DECAY = range(11)
+# Indices of the column map handed to the kernel: where each state value sits in a body record.
+COL_X, COL_Y, COL_PSI, COL_VX, COL_VY, COL_R = range(6)
 
 
 class Hydrodynamics:
@@ -37,6 +50,13 @@ class Hydrodynamics:
         self.cx, self.cy = current_m_s
         self._decay = math.exp(-dt_s * self.lin / self.mass)
         self._yaw_decay = math.exp(-dt_s * self.yaw_lin / self.inertia)
+        constants = [0.0] * 11
+        constants[DT], constants[MASS], constants[INERTIA] = dt_s, self.mass, self.inertia
+        constants[LIN], constants[QUAD] = self.lin, self.quad
+        constants[YAW_LIN], constants[YAW_QUAD] = self.yaw_lin, self.yaw_quad
+        constants[CX], constants[CY] = self.cx, self.cy
+        constants[DECAY], constants[YAW_DECAY] = self._decay, self._yaw_decay
+        self.constants = np.array(constants)
 
     def forcing(
         self, vx: float, vy: float, angle: float, r: float, surge_n: float, yaw_nm: float
@@ -65,3 +85,44 @@ class Hydrodynamics:
         k = self.mass / self.dt
         power = abs(surge_n * (rx * c + ry * s)) + abs(yaw_nm * r)
         return k * (nvx - vx), k * (nvy - vy), self.inertia / self.dt * (nr - r), power
+
+
+@njit(cache=True)
+def forcing_all(records, columns, surge_n, yaw_nm, k, out, energy_j):
+    """Every robot's ``Hydrodynamics.forcing`` in one call, the same arithmetic in the same order.
+
+    ``records`` (one row per body, robots first) hold the bodies' state at the columns named by
+    ``columns`` (``COL_*``); ``k`` is ``Hydrodynamics.constants``. Row i of ``out`` receives
+    robot i's force x, y (N) and torque (N m); rows past the robots are left alone. The jets'
+    work over the sub-step is added to ``energy_j``.
+    """
+    dt, mass, inertia = k[DT], k[MASS], k[INERTIA]
+    cx, cy = k[CX], k[CY]
+    for i in range(surge_n.shape[0]):
+        vx, vy = records[i, columns[COL_VX]], records[i, columns[COL_VY]]
+        angle, r = records[i, columns[COL_PSI]], records[i, columns[COL_R]]
+        surge, yaw = surge_n[i], yaw_nm[i]
+        rx, ry = vx - cx, vy - cy
+        c, s = math.cos(angle), math.sin(angle)
+        damp, decay = k[LIN], k[DECAY]
+        if k[QUAD]:
+            damp += k[QUAD] * math.hypot(rx, ry)
+            decay = math.exp(-dt * damp / mass)
+        sx = surge * c / damp
+        sy = surge * s / damp
+        nvx = cx + sx + (rx - sx) * decay
+        nvy = cy + sy + (ry - sy) * decay
+
+        ydamp, ydecay = k[YAW_LIN], k[YAW_DECAY]
+        if k[YAW_QUAD]:
+            ydamp += k[YAW_QUAD] * abs(r)
+            ydecay = math.exp(-dt * ydamp / inertia)
+        steady_r = yaw / ydamp
+        nr = steady_r + (r - steady_r) * ydecay
+
+        gain = mass / dt
+        out[i, 0] = gain * (nvx - vx)
+        out[i, 1] = gain * (nvy - vy)
+        out[i, 2] = inertia / dt * (nr - r)
+        power = abs(surge * (rx * c + ry * s)) + abs(yaw * r)
+        energy_j[i] += power * dt

@@ -5,6 +5,12 @@ in ``substeps`` physics steps. In each sub-step every robot gets the force and t
 integrate its hydrodynamics exactly (``sandbox.hydro``), moving obstacles follow their scripts
 as kinematic bodies, and pymunk resolves the rigid contacts. After the period the sonar is
 sampled and every robot's clearance is measured with compiled kernels (``sandbox.raycast``).
+
+``forcing="batched"`` reads every body's state in one ``pymunk.batch`` call, computes all
+robots' forces in one kernel and writes them back in one call, a fixed cost of a few
+microseconds per sub-step; ``"python"`` does the same robot by robot in plain Python, about
+2.5 us a robot: the reference, and the faster of the two for one or two robots. Both give the
+same bits, so ``"auto"`` (the default) simply takes the faster one for the robot count.
 """
 
 from __future__ import annotations
@@ -16,7 +22,8 @@ import numpy as np
 import pymunk
 
 from sandbox import raycast
-from sandbox.hydro import Hydrodynamics
+from sandbox.bodies import BodyStates
+from sandbox.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y, Hydrodynamics, forcing_all
 from sandbox.motion import Script
 from sandbox.params import RobotParams, SonarParams
 from sandbox.shapes import Circle, Obstacle, Rect
@@ -24,6 +31,9 @@ from sandbox.sonar import Sonar
 
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
+FORCING = ("auto", "batched", "python")
+BATCHED_FROM_ROBOTS = 3  # "auto" batches from this many robots (benchmarks/world_step.py)
+STATE_COLUMNS = [COL_X, COL_Y, COL_PSI, COL_VX, COL_VY, COL_R]  # robot_states' order
 # The property setters themselves: pymunk's own __setattr__ wrapper costs as much as the
 # physics sub-step in the hot loop, and only serves type checkers.
 _set_force = pymunk.Body.force.fset
@@ -83,7 +93,13 @@ class World:
         substeps: int = 5,
         collision_slop_m: float = 0.001,
         solver_iterations: int = 20,
+        forcing: str = "auto",
     ):
+        if forcing not in FORCING:
+            raise ValueError(f"forcing={forcing!r} must be one of {FORCING}")
+        if forcing == "auto":
+            forcing = "batched" if len(spec.robots) >= BATCHED_FROM_ROBOTS else "python"
+        self.forcing = forcing  # "batched" or "python"
         self.spec = spec
         self.robot = robot
         self.period = control_period_s
@@ -102,6 +118,7 @@ class World:
         self.bodies = [self._add_robot(i, r) for i, r in enumerate(spec.robots)]
         self.movers = [self._add_mover(j, m) for j, m in enumerate(spec.movers)]
         self._scripts = [m.script for m in spec.movers]
+        self._mover_radii = [m.radius_m for m in spec.movers]
         self.segments = np.array(self._segments, dtype=float).reshape(-1, 4)
         static = [(o.x, o.y, o.r, -1.0) for o in spec.obstacles if isinstance(o, Circle)]
         self._n_static = len(static)
@@ -112,6 +129,8 @@ class World:
         self.energy_j = np.zeros(len(self.bodies))
         self.space.on_collision(ROBOT, None, begin=self._on_begin)
         self.sonar = Sonar(sonar, robot.radius_m, np.random.default_rng(seed))
+        self._states = BodyStates(self.space, self.bodies + self.movers)
+        self._columns = self._states.columns[STATE_COLUMNS]
         self._sync()
 
     # -- construction ---------------------------------------------------------------------
@@ -177,37 +196,48 @@ class World:
     def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
         """Advance one control period with each robot's jet command (saturated at its limits)."""
         xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
-        surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
-        yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
-        for body, script in zip(self.movers, self._scripts, strict=True):
+        # np.minimum/np.maximum, not np.clip: the same values at a fifth of the call overhead.
+        surge = np.minimum(np.maximum(np.array(surge_n, dtype=float), -xmax), xmax)
+        yaw = np.minimum(np.maximum(np.array(yaw_nm, dtype=float), -nmax), nmax)
+        n = len(self.bodies)
+        if surge.shape != (n,) or yaw.shape != (n,):
+            raise ValueError(f"need {n} surge and yaw commands, got {surge.shape}, {yaw.shape}")
+        force = self._force_batched if self.forcing == "batched" else self._force_python
+        for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):
             x, y = body.position
-            r = next(iter(body.shapes)).radius
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
-        forcing, dt = self.hydro.forcing, self.dt
-        energy = self.energy_j
         for _ in range(self.substeps):
-            for i, body in enumerate(self.bodies):
-                vx, vy = body.velocity
-                fx, fy, torque, power = forcing(
-                    vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
-                )
-                _set_force(body, (fx, fy))
-                _set_torque(body, torque)
-                energy[i] += power * dt
+            force(surge, yaw)
             self._ticks += 1
-            self.space.step(dt)
+            self.space.step(self.dt)
         self._sync()
+
+    def _force_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
+        states = self._states
+        k = self.hydro.constants
+        forcing_all(states.read(), states.columns, surge, yaw, k, states.forces, self.energy_j)
+        states.write_forces()
+
+    def _force_python(self, surge: np.ndarray, yaw: np.ndarray) -> None:
+        forcing, dt, energy = self.hydro.forcing, self.dt, self.energy_j
+        for i, (body, x, n) in enumerate(
+            zip(self.bodies, surge.tolist(), yaw.tolist(), strict=True)
+        ):
+            vx, vy = body.velocity
+            fx, fy, torque, power = forcing(vx, vy, body.angle, body.angular_velocity, x, n)
+            _set_force(body, (fx, fy))
+            _set_torque(body, torque)
+            energy[i] += power * dt
 
     def _sync(self) -> None:
         """Refresh the state arrays, the sonar and the clearances after a change of state."""
         n = len(self.bodies)
-        rows = [(*b.position, b.angle, *b.velocity, b.angular_velocity) for b in self.bodies]
-        self.robot_states = np.array(rows).reshape(n, 6)  # x, y, psi, vx, vy, r
+        records = self._states.read()
+        self.robot_states = records[:n, self._columns]  # x, y, psi, vx, vy, r
         self.poses = self.robot_states[:, :3]
-        m0 = self._n_static
-        for j, body in enumerate(self.movers):
-            self.circles[m0 + j, :2] = body.position
-        self.circles[m0 + len(self.movers) :, :2] = self.poses[:, :2]
+        m0, m = self._n_static, len(self.movers)
+        self.circles[m0 : m0 + m, :2] = records[n : n + m, self._columns[:2]]
+        self.circles[m0 + m :, :2] = self.poses[:, :2]
         self.sonar.update(self.time_s, self.poses, self.circles, self.segments)
         self.clearance = raycast.clearance(
             self.poses[:, :2], self.robot.radius_m, self.circles, self.segments

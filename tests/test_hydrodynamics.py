@@ -1,12 +1,24 @@
-"""The robot's motion against the closed-form solutions of Eq. 8."""
+"""The robot's motion against the closed-form solutions of Eq. 8, on both forcing paths."""
 
 import math
 
 import numpy as np
 import pytest
 
+from sandbox import world as world_module
 from sandbox.params import robot_params
 from tests.worlds import lone_robot
+
+
+@pytest.fixture(autouse=True, params=["batched", "python"])
+def forcing(request, monkeypatch):
+    """Every test here runs on both paths: "auto" batches from BATCHED_FROM_ROBOTS robots."""
+    monkeypatch.setattr(
+        world_module, "BATCHED_FROM_ROBOTS", 1 if request.param == "batched" else 10**9
+    )
+    assert lone_robot().forcing == request.param
+    return request.param
+
 
 P = robot_params()
 M, J = P.surge_mass_kg, P.yaw_inertia_kgm2

@@ -1,0 +1,121 @@
+"""The batched forcing against the Python reference, bit for bit, and pymunk.batch's I/O."""
+
+import numpy as np
+import pymunk
+import pytest
+
+from benchmarks.world_step import build
+from sandbox import hydro
+from sandbox.bodies import BodyStates
+from sandbox.params import robot_params
+
+
+@pytest.mark.parametrize(
+    "overrides, current",
+    [
+        ({}, (0.0, 0.0)),
+        ({}, (0.03, -0.02)),
+        ({"quadratic_damping_ns2_per_m2": 40.0, "quadratic_yaw_damping_nms2": 0.5}, (0.01, 0.02)),
+    ],
+)
+def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
+    model = hydro.Hydrodynamics(robot_params(**overrides), 0.02, current)
+    rng = np.random.default_rng(3)
+    n = 200
+    states = np.column_stack(
+        [
+            rng.uniform(-3, 3, n),  # x
+            rng.uniform(-3, 3, n),  # y
+            rng.uniform(-10, 10, n),  # psi, unwrapped as pymunk keeps it
+            rng.normal(0, 0.1, n),  # vx
+            rng.normal(0, 0.1, n),  # vy
+            rng.normal(0, 1.0, n),  # r
+        ]
+    )
+    surge, yaw = rng.uniform(-1, 1, n), rng.uniform(-0.8, 0.8, n)
+    out, energy = np.zeros((n, 3)), np.zeros(n)
+    columns = np.arange(6)  # these records are already in COL_* order
+    hydro.forcing_all(states, columns, surge, yaw, model.constants, out, energy)
+    for i in range(n):
+        _, _, psi, vx, vy, r = states[i]
+        fx, fy, torque, power = model.forcing(vx, vy, psi, r, surge[i], yaw[i])
+        assert (out[i, 0], out[i, 1], out[i, 2]) == (fx, fy, torque)
+        assert energy[i] == power * model.dt
+
+
+@pytest.mark.parametrize("n_robots, n_obstacles", [(4, 30), (16, 0), (9, 200)])
+def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacles):
+    # Robots that circle among obstacles and touch each other: contacts act on top of the
+    # forcing, so any difference in one bit would grow over the 200 steps.
+    worlds = [build(n_robots, n_obstacles, forcing) for forcing in ("batched", "python")]
+    rng = np.random.default_rng(1)
+    robot = worlds[0].robot
+    for _ in range(200):
+        surge = rng.uniform(-0.5, 1.0, n_robots) * robot.max_surge_n
+        yaw = rng.uniform(-1.0, 1.0, n_robots) * robot.max_yaw_nm
+        for world in worlds:
+            world.step(surge, yaw)
+    batched, python = worlds
+    assert batched.contacts  # the test exercised contacts
+    np.testing.assert_array_equal(batched.robot_states, python.robot_states)
+    np.testing.assert_array_equal(batched.energy_j, python.energy_j)
+    np.testing.assert_array_equal(batched.readings, python.readings)
+    np.testing.assert_array_equal(batched.clearance, python.clearance)
+    assert batched.contacts == python.contacts
+
+
+def test_auto_batches_from_three_robots_and_bad_values_are_refused():
+    assert build(1, 0).forcing == "python"
+    assert build(2, 0).forcing == "python"
+    assert build(3, 0).forcing == "batched"
+    with pytest.raises(ValueError, match="forcing='numba' must be one of"):
+        build(1, 0, forcing="numba")
+
+
+def test_a_wrong_number_of_commands_is_refused():
+    world = build(4, 0)
+    with pytest.raises(ValueError, match="need 4 surge and yaw commands"):
+        world.step([0.1] * 3, [0.0] * 3)
+
+
+def test_body_states_read_and_write_what_pymunk_holds():
+    space = pymunk.Space()
+    bodies = []
+    for k in range(3):
+        body = pymunk.Body(1.0 + k, 0.5)
+        body.position, body.angle = (k, 2.0 * k), 0.3 * k
+        body.velocity, body.angular_velocity = (0.1 * k, -0.2), 1.5 - k
+        space.add(body, pymunk.Circle(body, 0.1))
+        bodies.append(body)
+    mover = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+    mover.velocity = (0.4, 0.0)
+    space.add(mover, pymunk.Circle(mover, 0.1))
+    space.add(pymunk.Segment(space.static_body, (-5, -5), (5, -5), 0.0))
+    states = BodyStates(space, [*bodies, mover])
+    records = states.read()
+    cols = states.columns[[hydro.COL_X, hydro.COL_Y, hydro.COL_PSI]]
+    vcols = states.columns[[hydro.COL_VX, hydro.COL_VY, hydro.COL_R]]
+    for body, row in zip([*bodies, mover], records, strict=False):
+        assert tuple(row[cols]) == (*body.position, body.angle)
+        assert tuple(row[vcols]) == (*body.velocity, body.angular_velocity)
+    states.forces[:3] = [[1.0, -2.0, 0.5], [0.0, 3.0, -1.0], [4.0, 4.0, 4.0]]
+    states.write_forces()
+    for body, (fx, fy, torque) in zip(bodies, states.forces, strict=False):
+        assert tuple(body.force) == (fx, fy) and body.torque == torque
+    space.step(0.01)  # the forces act: a = F / m over the step
+    assert bodies[0].velocity.x == pytest.approx(1.0 / 1.0 * 0.01)
+    assert bodies[1].velocity.y == pytest.approx(-0.2 + 3.0 / 2.0 * 0.01)
+    assert tuple(mover.velocity) == (0.4, 0.0)  # kinematic: zero force, and none would act
+
+
+def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():
+    space = pymunk.Space()
+    a, b = pymunk.Body(1, 1), pymunk.Body(1, 1)
+    space.add(a, pymunk.Circle(a, 0.1), b, pymunk.Circle(b, 0.1))
+    with pytest.raises(RuntimeError, match="changed its body order"):
+        BodyStates(space, [b, a])
+
+
+def test_pymunk_is_pinned_to_the_minor_version_batch_was_checked_with():
+    major, minor = (int(v) for v in pymunk.version.split(".")[:2])
+    assert (major, minor) == (7, 4)
