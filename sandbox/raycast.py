@@ -52,35 +52,56 @@ def _ray_segment(ox, oy, dx, dy, ax, ay, bx, by, cos_min):
 
 
 @njit(cache=True)
-def _first_hit(ox, oy, dx, dy, owner, circles, segments, max_range, cos_min):
+def _in_box(box, owner, circles, segments, from_c, n_from_c, from_s, n_from_s, to_c, to_s):
+    """Copy into ``to_c``/``to_s`` the listed circles and segments (indices ``from_*[:n_from_*]``)
+    whose bounding box meets ``box`` (xlo, ylo, xhi, yhi), skipping ``owner``'s hull; return the
+    two counts. A shape left out has no point inside the box."""
+    xlo, ylo, xhi, yhi = box[0], box[1], box[2], box[3]
+    nc = 0
+    for m in range(n_from_c):
+        k = from_c[m]
+        x, y, r = circles[k, 0], circles[k, 1], circles[k, 2]
+        if (
+            circles[k, 3] != owner
+            and x + r >= xlo
+            and x - r <= xhi
+            and y + r >= ylo
+            and y - r <= yhi
+        ):
+            to_c[nc] = k
+            nc += 1
+    ns = 0
+    for m in range(n_from_s):
+        k = from_s[m]
+        ax, ay, bx, by = segments[k, 0], segments[k, 1], segments[k, 2], segments[k, 3]
+        if max(ax, bx) >= xlo and min(ax, bx) <= xhi and max(ay, by) >= ylo and min(ay, by) <= yhi:
+            to_s[ns] = k
+            ns += 1
+    return nc, ns
+
+
+@njit(cache=True)
+def _around(x, y, reach, box):
+    """Fill ``box`` with the square of half-side ``reach`` around (x, y); return it."""
+    box[0], box[1], box[2], box[3] = x - reach, y - reach, x + reach, y + reach
+    return box
+
+
+@njit(cache=True)
+def _first_hit(ox, oy, dx, dy, circles, near_c, nc, segments, near_s, ns, max_range, cos_min):
+    """Distance along a unit ray to the first of the listed shapes it hits, capped at max_range."""
     best = max_range
-    for i in range(circles.shape[0]):
-        if circles[i, 3] != owner:
-            t = _ray_circle(ox, oy, dx, dy, circles[i, 0], circles[i, 1], circles[i, 2], cos_min)
-            best = min(best, t)
-    for i in range(segments.shape[0]):
-        s = segments[i]
+    for m in range(nc):
+        c = circles[near_c[m]]
+        best = min(best, _ray_circle(ox, oy, dx, dy, c[0], c[1], c[2], cos_min))
+    for m in range(ns):
+        s = segments[near_s[m]]
         best = min(best, _ray_segment(ox, oy, dx, dy, s[0], s[1], s[2], s[3], cos_min))
     return best
 
 
-@njit(cache=True)
-def cast(origins, directions, owners, circles, segments, max_range, cos_min):
-    """First-hit distance of each ray (rows of ``origins``/``directions``), capped at max_range."""
-    out = np.empty(origins.shape[0])
-    for k in range(origins.shape[0]):
-        out[k] = _first_hit(
-            origins[k, 0],
-            origins[k, 1],
-            directions[k, 0],
-            directions[k, 1],
-            owners[k],
-            circles,
-            segments,
-            max_range,
-            cos_min,
-        )
-    return out
+# Slack on culling boxes (m): far above the rounding of a coordinate, far below any gap.
+CULL_SLACK_M = 1e-6
 
 
 @njit(cache=True)
@@ -89,13 +110,32 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
 
     Beam j of robot i sits on the ring at ``mounts[j]`` from the bow and casts one ray per
     entry of ``offsets`` (radians around the beam axis); the beam reads its shortest ray.
+    Rays are cast only against the shapes that can echo within the range: first those within
+    ``hull_radius + max_range`` of the robot's centre, then, per beam, those that meet the
+    bounding box of its rays. The readings are those of casting every ray against every shape
+    (``cast``), bit for bit, at a cost that grows with the shapes nearby, not with all of them.
     """
     out = np.empty((poses.shape[0], mounts.shape[0]))
+    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
+    near_c, near_s = np.empty_like(all_c), np.empty_like(all_s)
+    beam_c, beam_s = np.empty_like(all_c), np.empty_like(all_s)
+    box = np.empty(4)
     for i in range(poses.shape[0]):
         x, y, psi = poses[i, 0], poses[i, 1], poses[i, 2]
+        _around(x, y, hull_radius + max_range + CULL_SLACK_M, box)
+        nc, ns = _in_box(
+            box, i, circles, segments, all_c, len(all_c), all_s, len(all_s), near_c, near_s
+        )
         for j in range(mounts.shape[0]):
             a = psi + mounts[j]
             ox, oy = x + hull_radius * math.cos(a), y + hull_radius * math.sin(a)
+            xlo, ylo, xhi, yhi = ox, oy, ox, oy
+            for o in offsets:
+                ex, ey = ox + max_range * math.cos(a + o), oy + max_range * math.sin(a + o)
+                xlo, ylo, xhi, yhi = min(xlo, ex), min(ylo, ey), max(xhi, ex), max(yhi, ey)
+            box[0], box[1] = xlo - CULL_SLACK_M, ylo - CULL_SLACK_M
+            box[2], box[3] = xhi + CULL_SLACK_M, yhi + CULL_SLACK_M
+            bc, bs = _in_box(box, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s)
             best = max_range
             for o in offsets:
                 d = _first_hit(
@@ -103,9 +143,12 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
                     oy,
                     math.cos(a + o),
                     math.sin(a + o),
-                    i,
                     circles,
+                    beam_c,
+                    bc,
                     segments,
+                    beam_s,
+                    bs,
                     max_range,
                     cos_min,
                 )
@@ -115,23 +158,72 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
 
 
 @njit(cache=True)
+def cast(origins, directions, owners, circles, segments, max_range, cos_min):
+    """First-hit distance of each ray (rows of ``origins``/``directions``) against every shape
+    but its owner's hull, capped at max_range: the brute-force reference for ``sense``."""
+    out = np.empty(origins.shape[0])
+    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
+    for k in range(origins.shape[0]):
+        ox, oy, dx, dy = origins[k, 0], origins[k, 1], directions[k, 0], directions[k, 1]
+        every_c = all_c[circles[:, 3] != owners[k]]
+        out[k] = _first_hit(
+            ox,
+            oy,
+            dx,
+            dy,
+            circles,
+            every_c,
+            len(every_c),
+            segments,
+            all_s,
+            len(all_s),
+            max_range,
+            cos_min,
+        )
+    return out
+
+
+@njit(cache=True)
+def _gap(px, py, circles, near_c, nc, segments, near_s, ns):
+    """Distance from (px, py) to the nearest surface of the listed shapes (inf if none)."""
+    best = math.inf
+    for m in range(nc):
+        k = near_c[m]
+        best = min(best, math.hypot(px - circles[k, 0], py - circles[k, 1]) - circles[k, 2])
+    for m in range(ns):
+        k = near_s[m]
+        ax, ay, bx, by = segments[k, 0], segments[k, 1], segments[k, 2], segments[k, 3]
+        ex, ey = bx - ax, by - ay
+        u = ((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey)
+        u = min(max(u, 0.0), 1.0)
+        best = min(best, math.hypot(px - ax - u * ex, py - ay - u * ey))
+    return best
+
+
+# Clearance looks this far (m) around a robot first, and at everything only when nothing is.
+CLEARANCE_REACH_M = 1.0
+
+
+@njit(cache=True)
 def clearance(positions, hull_radius, circles, segments):
-    """Distance from each robot's hull to the nearest other surface (negative = overlap)."""
+    """Distance from each robot's hull to the nearest other surface (negative = overlap).
+
+    Shapes outside the box of half-side ``CLEARANCE_REACH_M`` around a robot are farther than
+    that; when one inside is nearer, the nearest is among them, and only they are measured."""
     n = positions.shape[0]
     out = np.empty(n)
+    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
+    near_c, near_s = np.empty_like(all_c), np.empty_like(all_s)
+    box = np.empty(4)
     for i in range(n):
         px, py = positions[i, 0], positions[i, 1]
-        best = math.inf
-        for k in range(circles.shape[0]):
-            if circles[k, 3] == i:
-                continue
-            d = math.hypot(px - circles[k, 0], py - circles[k, 1]) - circles[k, 2]
-            best = min(best, d)
-        for k in range(segments.shape[0]):
-            ax, ay, bx, by = segments[k, 0], segments[k, 1], segments[k, 2], segments[k, 3]
-            ex, ey = bx - ax, by - ay
-            u = ((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey)
-            u = min(max(u, 0.0), 1.0)
-            best = min(best, math.hypot(px - ax - u * ex, py - ay - u * ey))
+        _around(px, py, CLEARANCE_REACH_M, box)
+        nc, ns = _in_box(
+            box, i, circles, segments, all_c, len(all_c), all_s, len(all_s), near_c, near_s
+        )
+        best = _gap(px, py, circles, near_c, nc, segments, near_s, ns)
+        if best > CLEARANCE_REACH_M - CULL_SLACK_M:  # nothing near: measure everything
+            every_c = all_c[circles[:, 3] != i]
+            best = _gap(px, py, circles, every_c, len(every_c), segments, all_s, len(all_s))
         out[i] = best - hull_radius
     return out

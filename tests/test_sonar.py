@@ -169,3 +169,76 @@ def test_compiled_caster_matches_pymunk_segment_queries():
         assert ours[k] == pytest.approx(expected, abs=1e-6)
         checked += 1
     assert checked > 300
+
+
+def _brute_force_sense(world: World) -> np.ndarray:
+    """Every ray of every beam cast against every shape (``raycast.cast``): the caster of the
+    sonar before culling, ray for ray the same arithmetic."""
+    sonar, poses = world.sonar, world.poses
+    origins, directions, owners = [], [], []
+    for i, (x, y, psi) in enumerate(poses):
+        for mount in sonar.mounts:
+            a = psi + mount
+            for o in sonar.offsets:
+                origins.append((x + R * math.cos(a), y + R * math.sin(a)))
+                directions.append((math.cos(a + o), math.sin(a + o)))
+                owners.append(float(i))
+    ranges = raycast.cast(
+        np.array(origins),
+        np.array(directions),
+        np.array(owners),
+        world.circles,
+        world.segments,
+        sonar.params.max_range_m,
+        sonar.cos_min,
+    )
+    return ranges.reshape(len(poses), len(sonar.mounts), len(sonar.offsets)).min(axis=2)
+
+
+def _brute_force_clearance(world: World) -> np.ndarray:
+    """The clearance kernel's own gap measured against every shape, before culling."""
+    every_s = np.arange(len(world.segments))
+    out = []
+    for i, (px, py) in enumerate(world.poses[:, :2]):
+        every_c = np.flatnonzero(world.circles[:, 3] != i)
+        gap = raycast._gap(
+            px, py, world.circles, every_c, len(every_c), world.segments, every_s, len(every_s)
+        )
+        out.append(gap - R)
+    return np.array(out)
+
+
+def _hand_clearance(world: World, i: int) -> float:
+    px, py = world.poses[i, :2]
+    gaps = [math.hypot(px - x, py - y) - r for x, y, r, owner in world.circles if owner != i]
+    for ax, ay, bx, by in world.segments:
+        ex, ey = bx - ax, by - ay
+        u = min(max(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0), 1.0)
+        gaps.append(math.hypot(px - ax - u * ex, py - ay - u * ey))
+    return min(gaps) - R
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("n_robots, n_obstacles", [(1, 0), (4, 30), (16, 200)])
+def test_culled_sonar_and_clearance_equal_casting_against_every_shape(seed, n_robots, n_obstacles):
+    # Random fields of circles and boxes, robots at random headings and, after some steps,
+    # touching each other and the obstacles: every reading must be the brute-force one, bit
+    # for bit, and so must every clearance.
+    from benchmarks.world_step import build
+
+    world = build(n_robots, n_obstacles, seed=seed)
+    sonar = sonar_params(max_incidence_deg=70.0) if seed % 2 else IDEAL
+    world.sonar.cos_min = math.cos(math.radians(sonar.max_incidence_deg or 180.0))
+    rng = np.random.default_rng(seed)
+    echoes = 0
+    for _ in range(40):
+        world.step(
+            rng.uniform(0, world.robot.max_surge_n, n_robots), rng.uniform(-0.3, 0.3, n_robots)
+        )
+        culled = world.sonar.true_ranges(world.poses, world.circles, world.segments)
+        np.testing.assert_array_equal(culled, _brute_force_sense(world))
+        echoes += int((culled < IDEAL.max_range_m).sum())
+        np.testing.assert_array_equal(world.clearance, _brute_force_clearance(world))
+        gaps = [_hand_clearance(world, i) for i in range(n_robots)]
+        np.testing.assert_allclose(world.clearance, gaps, rtol=0, atol=1e-12)
+    assert echoes > 0
