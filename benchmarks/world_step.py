@@ -1,13 +1,23 @@
-"""World control steps per second for 1, 4 and 16 robots among 30 static obstacles.
+"""World control steps per second from 1 to 128 robots: batched forcing against the Python one.
 
-Prints, for each size, the full world step (hydrodynamics forcing, movers, pymunk sub-steps,
-5-ray sonar, clearance) next to the bare ``space.step`` sub-steps of the same space, measured
-in the same run. Run: ``python benchmarks/world_step.py``.
+For every robot count (1, 4, 16, 64, 128) and static obstacle count (0, 30, 200) it builds the
+same world twice, with ``forcing="batched"`` and with ``forcing="python"`` (the reference), and
+steps the two in alternating rounds, so that both see the same load on the machine. It prints
+robot-steps/s of each (the median of the rounds), their ratio, and which of the two
+``forcing="auto"``, the default, takes. A world step is the full control period: mover
+scripts, 5 physics sub-steps with hydrodynamics, 4 x 7-ray sonar and clearance.
+
+The world: robots in the cells of a 1 m grid with random headings, at half thrust and a tenth
+of the yaw moment (so they circle, meet and touch), in a tank of at least 6 m x 5 m; the
+obstacles drawn by ``sandbox.layout.random_field`` among them (radius 4-8 cm); one mover at
+0.2 m/s. Run: ``python benchmarks/world_step.py [--robots 1 16] [--obstacles 30] [--rounds 5]``.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
+import statistics
 import time
 
 import numpy as np
@@ -17,23 +27,26 @@ from sandbox.motion import make_script
 from sandbox.params import robot_params, sonar_params
 from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
 
+ROBOTS = (1, 4, 16, 64, 128)
+OBSTACLES = (0, 30, 200)
 
-def build(n_robots: int, seed: int = 0) -> World:
-    side = 2.0 + 0.5 * math.sqrt(n_robots)
-    bounds = (0.0, 0.0, 2.5 * side / 2.0, side)
+
+def build(n_robots: int, n_obstacles: int = 30, forcing: str = "auto", seed: int = 0) -> World:
+    """The benchmark world described in the module docstring, the same for every ``forcing``."""
+    cols = math.ceil(math.sqrt(n_robots))
+    rows = math.ceil(n_robots / cols)
+    bounds = (0.0, 0.0, float(max(cols, 6)), float(max(rows, 5)))
     rng = np.random.default_rng(seed)
     robots = []
     for i in range(n_robots):
-        a = 2 * math.pi * i / n_robots
-        cx, cy, rad = bounds[2] / 2, bounds[3] / 2, 0.4 * bounds[3]
-        start = (cx + rad * math.cos(a), cy + rad * math.sin(a))
-        target = (cx - rad * math.cos(a), cy - rad * math.sin(a))
-        robots.append(RobotSpec(start, a + math.pi, target))
+        start = (i % cols + 0.5, i // cols + 0.5)
+        robots.append(RobotSpec(start, float(rng.uniform(-math.pi, math.pi)), start))
     pairs = [(r.start, r.target) for r in robots]
-    spec = FieldSpec(count=30, size_range_m=(0.04, 0.08), keepout_m=0.3)
+    spec = FieldSpec(count=n_obstacles, size_range_m=(0.04, 0.08), keepout_m=0.3)
     field = random_field(spec, bounds, pairs, rng, 0.155)
     mover = MoverSpec((0.3, 0.3), make_script("line", 0.2, heading_deg=40), 0.155)
-    return World(WorldSpec(bounds, robots, field, [mover]), robot_params(), sonar_params(), seed)
+    world = WorldSpec(bounds, robots, field, [mover])
+    return World(world, robot_params(), sonar_params(), seed, forcing=forcing)
 
 
 def rate(fn, seconds: float = 1.5) -> float:
@@ -41,30 +54,49 @@ def rate(fn, seconds: float = 1.5) -> float:
     fn()
     n, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
-        for _ in range(100):
+        for _ in range(10):
             fn()
-        n += 100
+        n += 10
     return n / (time.perf_counter() - start)
 
 
+def stepper(world: World):
+    """A call that steps ``world`` one control period with the benchmark's commands."""
+    n = len(world.bodies)
+    surge = [0.5 * world.robot.max_surge_n] * n
+    yaw = [0.1 * world.robot.max_yaw_nm] * n
+    return lambda: world.step(surge, yaw)
+
+
+def compare(n_robots: int, n_obstacles: int, rounds: int, seconds: float) -> tuple[float, float]:
+    """Median world steps/s of the batched and the Python forcing, in alternating rounds."""
+    steps = {mode: stepper(build(n_robots, n_obstacles, mode)) for mode in ("batched", "python")}
+    rates: dict[str, list[float]] = {mode: [] for mode in steps}
+    for _ in range(rounds):
+        for mode, step in steps.items():
+            rates[mode].append(rate(step, seconds))
+    return statistics.median(rates["batched"]), statistics.median(rates["python"])
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robots", type=int, nargs="+", default=ROBOTS)
+    parser.add_argument("--obstacles", type=int, nargs="+", default=OBSTACLES)
+    parser.add_argument("--rounds", type=int, default=5, help="alternating rounds per mode")
+    parser.add_argument("--seconds", type=float, default=0.2, help="length of one round (s)")
+    args = parser.parse_args()
     print(
-        f"{'robots':>6} {'world steps/s':>14} {'robot-steps/s':>14} {'bare steps/s':>13} "
-        f"{'world/bare':>10}"
+        f"{'robots':>6} {'obstacles':>9} {'batched robot-steps/s':>22} "
+        f"{'python robot-steps/s':>21} {'batched/python':>14} {'auto':>8}"
     )
-    for n in (1, 4, 16):
-        world = build(n)
-        surge = [0.5 * world.robot.max_surge_n] * n
-        yaw = [0.1 * world.robot.max_yaw_nm] * n
-        full = rate(lambda w=world, s=surge, y=yaw: w.step(s, y))
-        space, dt, k = world.space, world.dt, world.substeps
-
-        def bare(space=space, dt=dt, k=k):
-            for _ in range(k):
-                space.step(dt)
-
-        raw = rate(bare)
-        print(f"{n:>6} {full:>14,.0f} {full * n:>14,.0f} {raw:>13,.0f} {full / raw:>10.2f}")
+    for n in args.robots:
+        for m in args.obstacles:
+            batched, python = compare(n, m, args.rounds, args.seconds)
+            auto = build(n, m).forcing
+            print(
+                f"{n:>6} {m:>9} {batched * n:>22,.0f} {python * n:>21,.0f} "
+                f"{batched / python:>14.2f} {auto:>8}"
+            )
 
 
 if __name__ == "__main__":
