@@ -102,6 +102,26 @@ def _first_hit(ox, oy, dx, dy, circles, near_c, nc, segments, near_s, ns, max_ra
 
 # Slack on culling boxes (m): far above the rounding of a coordinate, far below any gap.
 CULL_SLACK_M = 1e-6
+AXES = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])  # at 0, 90, 180, 270 deg
+
+
+@njit(cache=True)
+def _fan_box(ox, oy, lo, hi, length, box):
+    """Fill ``box`` with the bounding box, grown by the slack, of the circular sector from
+    (ox, oy) of radius ``length`` between the directions ``lo`` <= ``hi`` (rad); return it.
+    It holds every ray from the origin at an angle in [lo, hi] up to ``length``."""
+    xlo, xhi = min(ox, ox + length * math.cos(lo)), max(ox, ox + length * math.cos(lo))
+    ylo, yhi = min(oy, oy + length * math.sin(lo)), max(oy, oy + length * math.sin(lo))
+    xlo, xhi = min(xlo, ox + length * math.cos(hi)), max(xhi, ox + length * math.cos(hi))
+    ylo, yhi = min(ylo, oy + length * math.sin(hi)), max(yhi, oy + length * math.sin(hi))
+    for k in range(4):  # the axis directions 0, 90, 180, 270 deg inside the sector
+        t = (k * math.pi / 2 - lo) % (2 * math.pi)
+        if t <= hi - lo + 1e-9 or t >= 2 * math.pi - 1e-9:
+            ex, ey = ox + length * AXES[k, 0], oy + length * AXES[k, 1]
+            xlo, xhi, ylo, yhi = min(xlo, ex), max(xhi, ex), min(ylo, ey), max(yhi, ey)
+    box[0], box[1] = xlo - CULL_SLACK_M, ylo - CULL_SLACK_M
+    box[2], box[3] = xhi + CULL_SLACK_M, yhi + CULL_SLACK_M
+    return box
 
 
 @njit(cache=True)
@@ -112,14 +132,16 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
     entry of ``offsets`` (radians around the beam axis); the beam reads its shortest ray.
     Rays are cast only against the shapes that can echo within the range: first those within
     ``hull_radius + max_range`` of the robot's centre, then, per beam, those that meet the
-    bounding box of its rays. The readings are those of casting every ray against every shape
-    (``cast``), bit for bit, at a cost that grows with the shapes nearby, not with all of them.
+    bounding box of its fan of rays; a beam with none reads max_range without casting. The
+    readings are those of casting every ray against every shape (``cast``), bit for bit, at a
+    cost that grows with the shapes nearby, not with all of them.
     """
     out = np.empty((poses.shape[0], mounts.shape[0]))
     all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
     near_c, near_s = np.empty_like(all_c), np.empty_like(all_s)
     beam_c, beam_s = np.empty_like(all_c), np.empty_like(all_s)
     box = np.empty(4)
+    widest_cw, widest_ccw = offsets.min(), offsets.max()
     for i in range(poses.shape[0]):
         x, y, psi = poses[i, 0], poses[i, 1], poses[i, 2]
         _around(x, y, hull_radius + max_range + CULL_SLACK_M, box)
@@ -129,20 +151,15 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
         for j in range(mounts.shape[0]):
             a = psi + mounts[j]
             ox, oy = x + hull_radius * math.cos(a), y + hull_radius * math.sin(a)
-            xlo, ylo, xhi, yhi = ox, oy, ox, oy
-            for o in offsets:
-                ex, ey = ox + max_range * math.cos(a + o), oy + max_range * math.sin(a + o)
-                xlo, ylo, xhi, yhi = min(xlo, ex), min(ylo, ey), max(xhi, ex), max(yhi, ey)
-            box[0], box[1] = xlo - CULL_SLACK_M, ylo - CULL_SLACK_M
-            box[2], box[3] = xhi + CULL_SLACK_M, yhi + CULL_SLACK_M
+            _fan_box(ox, oy, a + widest_cw, a + widest_ccw, max_range, box)
             bc, bs = _in_box(box, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s)
             best = max_range
-            for o in offsets:
+            for m in range(offsets.shape[0] if bc + bs else 0):  # no shape in the fan: no echo
                 d = _first_hit(
                     ox,
                     oy,
-                    math.cos(a + o),
-                    math.sin(a + o),
+                    math.cos(a + offsets[m]),
+                    math.sin(a + offsets[m]),
                     circles,
                     beam_c,
                     bc,

@@ -242,3 +242,18 @@ def test_culled_sonar_and_clearance_equal_casting_against_every_shape(seed, n_ro
         gaps = [_hand_clearance(world, i) for i in range(n_robots)]
         np.testing.assert_allclose(world.clearance, gaps, rtol=0, atol=1e-12)
     assert echoes > 0
+
+
+def test_fan_box_holds_every_ray_of_the_fan_at_any_heading():
+    rng = np.random.default_rng(11)
+    box = np.empty(4)
+    for _ in range(2000):
+        ox, oy = rng.uniform(-3, 3, 2)
+        lo = rng.uniform(-4 * math.pi, 4 * math.pi)  # unwrapped headings, as pymunk keeps them
+        hi = lo + rng.uniform(0, math.pi)
+        raycast._fan_box(ox, oy, lo, hi, 0.8, box)
+        angles = np.linspace(lo, hi, 40)
+        ends = np.column_stack([ox + 0.8 * np.cos(angles), oy + 0.8 * np.sin(angles)])
+        assert (ends >= box[:2]).all() and (ends <= box[2:]).all()
+        assert box[0] <= ox <= box[2] and box[1] <= oy <= box[3]
+        assert box[2] - box[0] <= 1.6 + 1e-5 and box[3] - box[1] <= 1.6 + 1e-5  # no wider
