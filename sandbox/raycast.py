@@ -52,13 +52,12 @@ def _ray_segment(ox, oy, dx, dy, ax, ay, bx, by, cos_min):
 
 
 @njit(cache=True)
-def _in_box(box, owner, circles, segments, from_c, n_from_c, from_s, n_from_s, to_c, to_s):
-    """Copy into ``to_c``/``to_s`` the listed circles and segments (indices ``from_*[:n_from_*]``)
-    whose bounding box meets ``box`` (xlo, ylo, xhi, yhi), skipping ``owner``'s hull; return the
-    two counts. A shape left out has no point inside the box."""
-    xlo, ylo, xhi, yhi = box[0], box[1], box[2], box[3]
+def _in_box(xlo, ylo, xhi, yhi, owner, circles, segments, from_c, nfc, from_s, nfs, to_c, to_s):
+    """Copy into ``to_c``/``to_s`` the listed circles and segments (indices ``from_c[:nfc]``,
+    ``from_s[:nfs]``) whose bounding box meets the box (xlo, ylo)-(xhi, yhi), skipping
+    ``owner``'s hull; return the two counts. A shape left out has no point inside the box."""
     nc = 0
-    for m in range(n_from_c):
+    for m in range(nfc):
         k = from_c[m]
         x, y, r = circles[k, 0], circles[k, 1], circles[k, 2]
         if (
@@ -71,7 +70,7 @@ def _in_box(box, owner, circles, segments, from_c, n_from_c, from_s, n_from_s, t
             to_c[nc] = k
             nc += 1
     ns = 0
-    for m in range(n_from_s):
+    for m in range(nfs):
         k = from_s[m]
         ax, ay, bx, by = segments[k, 0], segments[k, 1], segments[k, 2], segments[k, 3]
         if max(ax, bx) >= xlo and min(ax, bx) <= xhi and max(ay, by) >= ylo and min(ay, by) <= yhi:
@@ -81,10 +80,13 @@ def _in_box(box, owner, circles, segments, from_c, n_from_c, from_s, n_from_s, t
 
 
 @njit(cache=True)
-def _around(x, y, reach, box):
-    """Fill ``box`` with the square of half-side ``reach`` around (x, y); return it."""
-    box[0], box[1], box[2], box[3] = x - reach, y - reach, x + reach, y + reach
-    return box
+def _index_lists(circles, segments):
+    """Index arrays for the culling: every circle, every segment, and four scratch lists."""
+    nc, ns = circles.shape[0], segments.shape[0]
+    lists = np.empty((3, nc + ns), dtype=np.int64)
+    for k in range(nc + ns):
+        lists[0, k] = k if k < nc else k - nc
+    return lists[0, :nc], lists[0, nc:], lists[1, :nc], lists[1, nc:], lists[2, :nc], lists[2, nc:]
 
 
 @njit(cache=True)
@@ -102,26 +104,25 @@ def _first_hit(ox, oy, dx, dy, circles, near_c, nc, segments, near_s, ns, max_ra
 
 # Slack on culling boxes (m): far above the rounding of a coordinate, far below any gap.
 CULL_SLACK_M = 1e-6
-AXES = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])  # at 0, 90, 180, 270 deg
+AXES = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))  # at 0, 90, 180, 270 deg
 
 
 @njit(cache=True)
-def _fan_box(ox, oy, lo, hi, length, box):
-    """Fill ``box`` with the bounding box, grown by the slack, of the circular sector from
-    (ox, oy) of radius ``length`` between the directions ``lo`` <= ``hi`` (rad); return it.
-    It holds every ray from the origin at an angle in [lo, hi] up to ``length``."""
+def _fan_box(ox, oy, lo, hi, length):
+    """The bounding box (xlo, ylo, xhi, yhi), grown by the slack, of the circular sector from
+    (ox, oy) of radius ``length`` between the directions ``lo`` <= ``hi`` (rad). It holds
+    every ray from the origin at an angle in [lo, hi] up to ``length``."""
     xlo, xhi = min(ox, ox + length * math.cos(lo)), max(ox, ox + length * math.cos(lo))
     ylo, yhi = min(oy, oy + length * math.sin(lo)), max(oy, oy + length * math.sin(lo))
     xlo, xhi = min(xlo, ox + length * math.cos(hi)), max(xhi, ox + length * math.cos(hi))
     ylo, yhi = min(ylo, oy + length * math.sin(hi)), max(yhi, oy + length * math.sin(hi))
-    for k in range(4):  # the axis directions 0, 90, 180, 270 deg inside the sector
+    for k in range(4):  # the axis directions inside the sector
         t = (k * math.pi / 2 - lo) % (2 * math.pi)
         if t <= hi - lo + 1e-9 or t >= 2 * math.pi - 1e-9:
-            ex, ey = ox + length * AXES[k, 0], oy + length * AXES[k, 1]
+            ex, ey = ox + length * AXES[k][0], oy + length * AXES[k][1]
             xlo, xhi, ylo, yhi = min(xlo, ex), max(xhi, ex), min(ylo, ey), max(yhi, ey)
-    box[0], box[1] = xlo - CULL_SLACK_M, ylo - CULL_SLACK_M
-    box[2], box[3] = xhi + CULL_SLACK_M, yhi + CULL_SLACK_M
-    return box
+    s = CULL_SLACK_M
+    return xlo - s, ylo - s, xhi + s, yhi + s
 
 
 @njit(cache=True)
@@ -137,22 +138,25 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
     cost that grows with the shapes nearby, not with all of them.
     """
     out = np.empty((poses.shape[0], mounts.shape[0]))
-    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
-    near_c, near_s = np.empty_like(all_c), np.empty_like(all_s)
-    beam_c, beam_s = np.empty_like(all_c), np.empty_like(all_s)
-    box = np.empty(4)
-    widest_cw, widest_ccw = offsets.min(), offsets.max()
+    all_c, all_s, near_c, near_s, beam_c, beam_s = _index_lists(circles, segments)
+    nac, nas = all_c.shape[0], all_s.shape[0]
+    widest_cw, widest_ccw = offsets[0], offsets[0]
+    for o in offsets:
+        widest_cw, widest_ccw = min(widest_cw, o), max(widest_ccw, o)
+    reach = hull_radius + max_range + CULL_SLACK_M
     for i in range(poses.shape[0]):
         x, y, psi = poses[i, 0], poses[i, 1], poses[i, 2]
-        _around(x, y, hull_radius + max_range + CULL_SLACK_M, box)
+        xlo, ylo, xhi, yhi = x - reach, y - reach, x + reach, y + reach
         nc, ns = _in_box(
-            box, i, circles, segments, all_c, len(all_c), all_s, len(all_s), near_c, near_s
+            xlo, ylo, xhi, yhi, i, circles, segments, all_c, nac, all_s, nas, near_c, near_s
         )
         for j in range(mounts.shape[0]):
             a = psi + mounts[j]
             ox, oy = x + hull_radius * math.cos(a), y + hull_radius * math.sin(a)
-            _fan_box(ox, oy, a + widest_cw, a + widest_ccw, max_range, box)
-            bc, bs = _in_box(box, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s)
+            xlo, ylo, xhi, yhi = _fan_box(ox, oy, a + widest_cw, a + widest_ccw, max_range)
+            bc, bs = _in_box(
+                xlo, ylo, xhi, yhi, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s
+            )
             best = max_range
             for m in range(offsets.shape[0] if bc + bs else 0):  # no shape in the fan: no echo
                 d = _first_hit(
@@ -179,23 +183,16 @@ def cast(origins, directions, owners, circles, segments, max_range, cos_min):
     """First-hit distance of each ray (rows of ``origins``/``directions``) against every shape
     but its owner's hull, capped at max_range: the brute-force reference for ``sense``."""
     out = np.empty(origins.shape[0])
-    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
+    all_c, all_s, every_c, every_s, _, _ = _index_lists(circles, segments)
+    inf = math.inf
     for k in range(origins.shape[0]):
+        nc, ns = _in_box(
+            -inf, -inf, inf, inf, owners[k], circles, segments,
+            all_c, all_c.shape[0], all_s, all_s.shape[0], every_c, every_s,
+        )  # fmt: skip
         ox, oy, dx, dy = origins[k, 0], origins[k, 1], directions[k, 0], directions[k, 1]
-        every_c = all_c[circles[:, 3] != owners[k]]
         out[k] = _first_hit(
-            ox,
-            oy,
-            dx,
-            dy,
-            circles,
-            every_c,
-            len(every_c),
-            segments,
-            all_s,
-            len(all_s),
-            max_range,
-            cos_min,
+            ox, oy, dx, dy, circles, every_c, nc, segments, every_s, ns, max_range, cos_min
         )
     return out
 
@@ -227,20 +224,22 @@ def clearance(positions, hull_radius, circles, segments):
 
     Shapes outside the box of half-side ``CLEARANCE_REACH_M`` around a robot are farther than
     that; when one inside is nearer, the nearest is among them, and only they are measured."""
-    n = positions.shape[0]
-    out = np.empty(n)
-    all_c, all_s = np.arange(circles.shape[0]), np.arange(segments.shape[0])
-    near_c, near_s = np.empty_like(all_c), np.empty_like(all_s)
-    box = np.empty(4)
-    for i in range(n):
+    out = np.empty(positions.shape[0])
+    all_c, all_s, near_c, near_s, _, _ = _index_lists(circles, segments)
+    nac, nas = all_c.shape[0], all_s.shape[0]
+    r, inf = CLEARANCE_REACH_M, math.inf
+    for i in range(positions.shape[0]):
         px, py = positions[i, 0], positions[i, 1]
-        _around(px, py, CLEARANCE_REACH_M, box)
         nc, ns = _in_box(
-            box, i, circles, segments, all_c, len(all_c), all_s, len(all_s), near_c, near_s
-        )
+            px - r, py - r, px + r, py + r, i, circles, segments,
+            all_c, nac, all_s, nas, near_c, near_s,
+        )  # fmt: skip
         best = _gap(px, py, circles, near_c, nc, segments, near_s, ns)
-        if best > CLEARANCE_REACH_M - CULL_SLACK_M:  # nothing near: measure everything
-            every_c = all_c[circles[:, 3] != i]
-            best = _gap(px, py, circles, every_c, len(every_c), segments, all_s, len(all_s))
+        if best > r - CULL_SLACK_M:  # nothing near: measure everything
+            nc, ns = _in_box(
+                -inf, -inf, inf, inf, i, circles, segments,
+                all_c, nac, all_s, nas, near_c, near_s,
+            )  # fmt: skip
+            best = _gap(px, py, circles, near_c, nc, segments, near_s, ns)
         out[i] = best - hull_radius
     return out
