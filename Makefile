@@ -15,12 +15,16 @@ $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 
+# Each install ends with the warm-up: every numba kernel compiled once, in one process, and
+# cached beside its module, so that no sweep worker or test process compiles it again.
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e .
+	$(PY) -m sandbox.warmup
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m sandbox.warmup
 	touch $@ $(STAMP)
 
 install: $(STAMP)
@@ -42,6 +46,7 @@ bench: $(DEV_STAMP)
 	$(PY) -m pip install --quiet -e ".[dev,bench]"
 	$(PY) benchmarks/world_step.py
 	$(PY) benchmarks/env_step.py
+	$(PY) benchmarks/compile_times.py
 	$(PY) benchmarks/agents.py
 	$(PY) benchmarks/fuzzy_speed.py
 

@@ -1,0 +1,62 @@
+"""Compile time of every numba kernel a sweep uses, from an empty cache.
+
+It points numba's cache at a fresh temporary folder (unless ``--cached``, which uses the
+project's own cache, to show what a later run pays), runs the warm-up of ``sandbox.warmup``
+(one short episode of every controller, the code paths of a sweep) and prints, per compiled
+function, the time numba spent compiling it alone (its callees' compiles subtracted), then the
+total and the wall time of the whole warm-up. Run: ``python benchmarks/compile_times.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from pathlib import Path
+
+# This file's folder, first on the path when run as a script, would shadow the ``agents``
+# package with benchmarks/agents.py: import from the repo root instead.
+sys.path.remove(str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cached", action="store_true", help="use the project's numba cache")
+    parser.add_argument("--top", type=int, default=25, help="how many kernels to list")
+    args = parser.parse_args()
+    if not args.cached:
+        os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba-cold-")
+    start = time.perf_counter()
+    from numba.core import event  # after NUMBA_CACHE_DIR is set
+
+    with event.install_recorder("numba:compile") as recorder:
+        from sandbox import warmup
+
+        warmup.run()
+    wall = time.perf_counter() - start
+    alone: dict[str, float] = defaultdict(float)
+    stack: list[list] = []  # [name, start, time spent in nested compiles]
+    for stamp, ev in recorder.buffer:
+        func = ev.data["dispatcher"].py_func
+        name = f"{func.__module__}.{func.__qualname__}"
+        if ev.is_start:
+            stack.append([name, stamp, 0.0])
+            continue
+        name, began, nested = stack.pop()
+        spent = stamp - began
+        alone[name] += spent - nested
+        if stack:
+            stack[-1][2] += spent
+    print(f"{'compile s':>9}  kernel (numba's own helpers included)")
+    for name, seconds in sorted(alone.items(), key=lambda kv: -kv[1])[: args.top]:
+        print(f"{seconds:>9.2f}  {name}")
+    print(f"{sum(alone.values()):>9.2f}  total compile, {len(alone)} functions")
+    print(f"{wall:>9.2f}  wall time of the warm-up, imports included")
+
+
+if __name__ == "__main__":
+    main()
