@@ -13,7 +13,7 @@ from pettingzoo import ParallelEnv
 from sandbox import contract, scenarios
 from sandbox.observe import observe
 from sandbox.params import ConfigError, load_yaml, robot_from, sonar_from
-from sandbox.world import World
+from sandbox.world import FORCING, World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
 YAW_RATE_BOUND_RAD_S = 10.0
@@ -132,6 +132,9 @@ class SURParallelEnv(ParallelEnv):
         self.substeps = _positive(settings, "substeps", int)
         self._slop_m = _positive(settings, "collision_slop_m", float)
         self._iterations = _positive(settings, "solver_iterations", int)
+        self._forcing = settings["forcing"]
+        if self._forcing not in FORCING:
+            raise ConfigError(f"forcing={self._forcing!r} must be one of {list(FORCING)}")
         self.max_time_s = _positive(settings, "max_time_s", float)
         if max_cycles is not None:
             self.max_time_s = (
@@ -202,6 +205,7 @@ class SURParallelEnv(ParallelEnv):
             self.substeps,
             self._slop_m,
             self._iterations,
+            self._forcing,
         )
 
     def reset(self, seed: int | None = None, options: dict | None = None):

@@ -119,3 +119,22 @@ def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():
 def test_pymunk_is_pinned_to_the_minor_version_batch_was_checked_with():
     major, minor = (int(v) for v in pymunk.version.split(".")[:2])
     assert (major, minor) == (7, 4)
+
+
+def test_env_forcing_is_selectable_and_gives_the_same_episode():
+    import sandbox
+    from sandbox.params import ConfigError
+
+    runs = []
+    for forcing in ("batched", "python"):
+        env = sandbox.parallel_env(scenario="multi", robots=4, forcing=forcing, max_time_s=3.0)
+        assert env.world.forcing == forcing
+        obs, _ = env.reset(seed=5)
+        trace = [np.stack(list(obs.values()))]
+        while env.agents:
+            obs, *_ = env.step({a: np.array([1.0, 0.3], np.float32) for a in env.agents})
+            trace.append(np.stack(list(obs.values())))
+        runs.append(np.concatenate(trace))
+    np.testing.assert_array_equal(*runs)
+    with pytest.raises(ConfigError, match="forcing='gpu' must be one of"):
+        sandbox.parallel_env(scenario="multi", forcing="gpu")
