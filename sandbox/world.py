@@ -196,18 +196,20 @@ class World:
     def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
         """Advance one control period with each robot's jet command (saturated at its limits)."""
         xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
-        # np.minimum/np.maximum, not np.clip: the same values at a fifth of the call overhead.
-        surge = np.minimum(np.maximum(np.array(surge_n, dtype=float), -xmax), xmax)
-        yaw = np.minimum(np.maximum(np.array(yaw_nm, dtype=float), -nmax), nmax)
+        surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
+        yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
         n = len(self.bodies)
-        if surge.shape != (n,) or yaw.shape != (n,):
-            raise ValueError(f"need {n} surge and yaw commands, got {surge.shape}, {yaw.shape}")
-        force = self._force_batched if self.forcing == "batched" else self._force_python
+        if len(surge) != n or len(yaw) != n:
+            raise ValueError(f"need {n} surge and yaw commands, got {len(surge)} and {len(yaw)}")
         for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):
             x, y = body.position
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
+        if self.forcing == "batched":
+            force, commands = self._force_batched, (np.array(surge), np.array(yaw))
+        else:
+            force, commands = self._force_python, (surge, yaw)
         for _ in range(self.substeps):
-            force(surge, yaw)
+            force(*commands)
             self._ticks += 1
             self.space.step(self.dt)
         self._sync()
@@ -218,25 +220,34 @@ class World:
         forcing_all(states.read(), states.columns, surge, yaw, k, states.forces, self.energy_j)
         states.write_forces()
 
-    def _force_python(self, surge: np.ndarray, yaw: np.ndarray) -> None:
+    def _force_python(self, surge: list[float], yaw: list[float]) -> None:
         forcing, dt, energy = self.hydro.forcing, self.dt, self.energy_j
-        for i, (body, x, n) in enumerate(
-            zip(self.bodies, surge.tolist(), yaw.tolist(), strict=True)
-        ):
+        for i, body in enumerate(self.bodies):
             vx, vy = body.velocity
-            fx, fy, torque, power = forcing(vx, vy, body.angle, body.angular_velocity, x, n)
+            fx, fy, torque, power = forcing(
+                vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
+            )
             _set_force(body, (fx, fy))
             _set_torque(body, torque)
             energy[i] += power * dt
 
+    def _read_states(self) -> tuple[np.ndarray, np.ndarray]:
+        """Robots' (x, y, psi, vx, vy, r), (n, 6), and movers' (x, y), (m, 2): in one batched
+        read, or body by body on the Python path, which is faster for a robot or two."""
+        n, m = len(self.bodies), len(self.movers)
+        if self.forcing == "batched":
+            records = self._states.read()
+            return records[:n, self._columns], records[n : n + m, self._columns[:2]]
+        rows = [(*b.position, b.angle, *b.velocity, b.angular_velocity) for b in self.bodies]
+        movers = [tuple(b.position) for b in self.movers]
+        return np.array(rows).reshape(n, 6), np.array(movers).reshape(m, 2)
+
     def _sync(self) -> None:
         """Refresh the state arrays, the sonar and the clearances after a change of state."""
-        n = len(self.bodies)
-        records = self._states.read()
-        self.robot_states = records[:n, self._columns]  # x, y, psi, vx, vy, r
+        self.robot_states, movers = self._read_states()  # robot_states: x, y, psi, vx, vy, r
         self.poses = self.robot_states[:, :3]
         m0, m = self._n_static, len(self.movers)
-        self.circles[m0 : m0 + m, :2] = records[n : n + m, self._columns[:2]]
+        self.circles[m0 : m0 + m, :2] = movers
         self.circles[m0 + m :, :2] = self.poses[:, :2]
         self.sonar.update(self.time_s, self.poses, self.circles, self.segments)
         self.clearance = raycast.clearance(
