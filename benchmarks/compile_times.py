@@ -1,10 +1,13 @@
 """Compile time of every numba kernel a sweep uses, from an empty cache.
 
 It points numba's cache at a fresh temporary folder (unless ``--cached``, which uses the
-project's own cache, to show what a later run pays), runs the warm-up of ``sandbox.warmup``
-(one short episode of every controller, the code paths of a sweep) and prints, per compiled
-function, the time numba spent compiling it alone (its callees' compiles subtracted), then the
-total and the wall time of the whole warm-up. Run: ``python benchmarks/compile_times.py``.
+project's own cache, to show what a later run pays), runs the two halves of
+``sandbox.warmup`` one after the other in this process (the world's kernels, then the
+controllers'), and prints, per compiled function, the time numba spent compiling it alone
+(its callees' compiles subtracted), then the total and the wall time of it all. ``make
+install`` runs the two halves in two processes at once instead (``python -m sandbox.warmup``,
+which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)`` makes it start cold).
+Run: ``python benchmarks/compile_times.py``.
 """
 
 from __future__ import annotations
@@ -36,7 +39,8 @@ def main() -> None:
     with event.install_recorder("numba:compile") as recorder:
         from sandbox import warmup
 
-        warmup.run()
+        warmup.warm_world()
+        warmup.warm_controllers()
     wall = time.perf_counter() - start
     alone: dict[str, float] = defaultdict(float)
     stack: list[list] = []  # [name, start, time spent in nested compiles]
