@@ -3,7 +3,7 @@
 For every robot count (1, 4, 16, 64, 128) and static obstacle count (0, 30, 200) it builds the
 same world twice, with ``forcing="batched"`` and with ``forcing="python"`` (the reference), and
 steps the two in alternating rounds, so that both see the same load on the machine. It prints
-robot-steps/s of each (the median of the rounds), their ratio, and which of the two
+robot-steps/s of each (per CPU second, the median of the rounds), their ratio, and which of the two
 ``forcing="auto"``, the default, takes. A world step is the full control period: mover
 scripts, 5 physics sub-steps with hydrodynamics, 4 x 7-ray sonar and clearance.
 
@@ -50,14 +50,17 @@ def build(n_robots: int, n_obstacles: int = 30, forcing: str = "auto", seed: int
 
 
 def rate(fn, seconds: float = 1.5) -> float:
-    """Calls of ``fn`` per second, over ``seconds`` after one warm-up call."""
+    """Calls of ``fn`` per CPU second of this process, over ``seconds`` after one warm-up call.
+
+    CPU time, not wall time: everything measured here runs on one thread, so on an idle
+    machine the two agree, and on a shared one other processes' load does not count."""
     fn()
-    n, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:
+    n, start = 0, time.process_time()
+    while time.process_time() - start < seconds:
         for _ in range(10):
             fn()
         n += 10
-    return n / (time.perf_counter() - start)
+    return n / (time.process_time() - start)
 
 
 def stepper(world: World):

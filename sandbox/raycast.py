@@ -27,6 +27,8 @@ def _ray_circle(ox, oy, dx, dy, cx, cy, r, cos_min):
     if b > 0.0 or disc < 0.0:
         return math.inf
     t = -b - math.sqrt(disc)
+    if cos_min <= -1.0:  # no incidence limit; -(n . d) is never below -1 here
+        return t
     nx, ny = (fx + t * dx) / r, (fy + t * dy) / r
     if -(nx * dx + ny * dy) < cos_min:
         return math.inf
@@ -45,6 +47,8 @@ def _ray_segment(ox, oy, dx, dy, ax, ay, bx, by, cos_min):
     s = (wx * dy - wy * dx) / denom
     if t < 0.0 or s < 0.0 or s > 1.0:
         return math.inf
+    if cos_min <= -1.0:  # no incidence limit, and an |cos| is never below -1
+        return t
     length = math.sqrt(ex * ex + ey * ey)
     if abs(dx * ey - dy * ex) / length < cos_min:  # |cos| of the angle to the normal
         return math.inf

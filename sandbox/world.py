@@ -195,21 +195,23 @@ class World:
     # -- stepping ---------------------------------------------------------------------------
     def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
         """Advance one control period with each robot's jet command (saturated at its limits)."""
-        xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
-        surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
-        yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
         n = len(self.bodies)
-        if len(surge) != n or len(yaw) != n:
-            raise ValueError(f"need {n} surge and yaw commands, got {len(surge)} and {len(yaw)}")
+        if len(surge_n) != n or len(yaw_nm) != n:
+            raise ValueError(f"need {n} surge and yaw commands, got {len(surge_n)}, {len(yaw_nm)}")
+        xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
+        if self.forcing == "batched":  # the same saturated values, as arrays
+            force = self._force_batched
+            surge = np.minimum(np.maximum(np.asarray(surge_n, dtype=float), -xmax), xmax)
+            yaw = np.minimum(np.maximum(np.asarray(yaw_nm, dtype=float), -nmax), nmax)
+        else:
+            force = self._force_python
+            surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
+            yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
         for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):
             x, y = body.position
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
-        if self.forcing == "batched":
-            force, commands = self._force_batched, (np.array(surge), np.array(yaw))
-        else:
-            force, commands = self._force_python, (surge, yaw)
         for _ in range(self.substeps):
-            force(*commands)
+            force(surge, yaw)
             self._ticks += 1
             self.space.step(self.dt)
         self._sync()
