@@ -4,7 +4,7 @@ It points numba's cache at a fresh temporary folder (unless ``--cached``, which 
 project's own cache, to show what a later run pays), runs the two halves of
 ``sandbox.warmup`` one after the other in this process (the world's kernels, then the
 controllers'), and prints, per compiled function, the time numba spent compiling it alone
-(its callees' compiles subtracted), then the total and the wall time of it all. ``make
+(its callees' compiles subtracted), then the total and the wall and CPU time of it all. ``make
 install`` runs the two halves in two processes at once instead (``python -m sandbox.warmup``,
 which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)`` makes it start cold).
 Run: ``python benchmarks/compile_times.py``.
@@ -33,7 +33,7 @@ def main() -> None:
     args = parser.parse_args()
     if not args.cached:
         os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="numba-cold-")
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     from numba.core import event  # after NUMBA_CACHE_DIR is set
 
     with event.install_recorder("numba:compile") as recorder:
@@ -41,7 +41,7 @@ def main() -> None:
 
         warmup.warm_world()
         warmup.warm_controllers()
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     alone: dict[str, float] = defaultdict(float)
     stack: list[list] = []  # [name, start, time spent in nested compiles]
     for stamp, ev in recorder.buffer:
@@ -59,7 +59,7 @@ def main() -> None:
     for name, seconds in sorted(alone.items(), key=lambda kv: -kv[1])[: args.top]:
         print(f"{seconds:>9.2f}  {name}")
     print(f"{sum(alone.values()):>9.2f}  total compile, {len(alone)} functions")
-    print(f"{wall:>9.2f}  wall time of the warm-up, imports included")
+    print(f"{wall:>9.2f}  wall time of the warm-up, imports included ({cpu:.2f} s of CPU)")
 
 
 if __name__ == "__main__":
