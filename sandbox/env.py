@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import gymnasium
 import numpy as np
+from gymnasium.error import ResetNeeded
 from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
 from sandbox import contract, scenarios
 from sandbox.observe import observe
-from sandbox.params import ConfigError, load_yaml, robot_from, sonar_from
+from sandbox.params import ConfigError, Rule, episode_settings, robot_from, show, sonar_from
 from sandbox.world import World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -67,6 +69,16 @@ class SURParallelEnv(ParallelEnv):
     A finished robot leaves ``agents`` but stays in the water, parked with its jets off, so it is
     still an obstacle to the others.
 
+    ## Input contract
+    Every argument is checked before anything is built (``sandbox.params``: type, finiteness
+    and range of each value; the scenario's layout), so a bad one raises a one-line
+    ``ConfigError`` and nothing reaches pymunk. ``step`` raises ``ValueError`` naming the agent
+    and the expected shape for an action that is not two finite numbers, for an unknown agent,
+    and when a live agent has no action; it raises gymnasium's ``ResetNeeded`` before the first
+    ``reset`` and once every agent has finished (no phantom steps). As PettingZoo's own
+    ``aec_to_parallel`` does, an action for an agent that has already finished is ignored (it
+    may be ``None``, the AEC API's action for a finished agent, or any valid action).
+
     ## Arguments
     ``scenario`` (front, side, random, multi, any ``conf/scenario`` name, or a scenario config
     as a dict with its ``builder``), ``obstacles``,
@@ -107,11 +119,6 @@ class SURParallelEnv(ParallelEnv):
         max_cycles: int | None = None,
         **episode: Any,
     ):
-        settings = load_yaml("env", "default")
-        unknown = sorted(set(episode) - set(settings))
-        if unknown:
-            raise ConfigError(f"unknown env argument(s) {unknown}; allowed: {sorted(settings)}")
-        settings.update(episode)
         self.scenario = scenarios.scenario_config(
             scenario,
             obstacles=obstacles,
@@ -121,34 +128,36 @@ class SURParallelEnv(ParallelEnv):
             start=start,
         )
         if "max_time_s" not in episode and "max_time_s" in self.scenario:
-            settings["max_time_s"] = self.scenario["max_time_s"]  # the arena's own limit
+            episode["max_time_s"] = self.scenario["max_time_s"]  # the arena's own limit
+        settings = episode_settings(**episode)
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ConfigError(
                 f"render_mode={render_mode!r} must be one of "
                 f"{self.metadata['render_modes']} or None"
             )
-        self.render_mode, self.render_size = render_mode, render_size
-        self.period_s = _positive(settings, "control_period_s", float)
-        self.substeps = _positive(settings, "substeps", int)
-        self._slop_m = _positive(settings, "collision_slop_m", float)
-        self._iterations = _positive(settings, "solver_iterations", int)
-        self.max_time_s = _positive(settings, "max_time_s", float)
+        self.render_mode = render_mode
+        self.render_size = Rule(int, ge=16, le=8192, unit="pixels", length=2).check(
+            render_size, "render_size"
+        )
+        self.period_s, self.substeps = settings.control_period_s, settings.substeps
+        self._slop_m, self._iterations = settings.collision_slop_m, settings.solver_iterations
+        self.max_time_s = settings.max_time_s
         if max_cycles is not None:
-            self.max_time_s = (
-                _positive({"max_cycles": max_cycles}, "max_cycles", int) * self.period_s
-            )
-        self.tolerance_m = float(settings["arrival_tolerance_m"])
-        self.terminate_on_collision = bool(settings["terminate_on_collision"])
-        self.weights = dict(settings["reward"])
+            self.max_time_s = Rule(int, ge=1).check(max_cycles, "max_cycles") * self.period_s
+        self.tolerance_m = settings.arrival_tolerance_m
+        self.terminate_on_collision = settings.terminate_on_collision
+        self.weights = dict(settings.reward)
         self.robot = robot_from(robot)
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         self.sonar_params = sonar_from(sonar)
         # A trial layout checks the config now and tells how many robots there are.
         self.world = self._make_world(np.random.default_rng(0))
+        self._check_layout(self.world.spec)
         n = len(self.world.bodies)
         self.possible_agents = [f"sur_{i}" for i in range(n)]
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
         self.agents: list[str] = []
+        self._has_reset = False
         self._obs_space = self._observation_space()
         self._act_space = gymnasium.spaces.Box(-1.0, 1.0, (contract.ACT_SIZE,), np.float32)
         self.state_space = self._state_space()
@@ -204,12 +213,32 @@ class SURParallelEnv(ParallelEnv):
             self._iterations,
         )
 
+    def _check_layout(self, spec) -> None:
+        """Reject what the scenario's own checks cannot know: an arrival tolerance wider than
+        the tank, and a robot that starts where it would arrive at once."""
+        xmin, ymin, xmax, ymax = spec.bounds
+        diagonal = math.hypot(xmax - xmin, ymax - ymin)
+        if self.tolerance_m > diagonal:
+            raise ConfigError(
+                f"arrival_tolerance_m={self.tolerance_m:g} must be in [0.005, {diagonal:.3g}] "
+                "(m): at most the tank's diagonal"
+            )
+        for i, r in enumerate(spec.robots):
+            gap = math.dist(r.start, r.target)
+            if gap <= self.tolerance_m:
+                raise ConfigError(
+                    f"robot {i} starts {gap:.3g} m from its target {show(list(r.target))}, "
+                    f"within arrival_tolerance_m={self.tolerance_m:g}: start and target must "
+                    "be apart, or it arrives at once"
+                )
+
     def reset(self, seed: int | None = None, options: dict | None = None):
         """A new episode; with ``seed`` it is the same episode, to the last bit, every time."""
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         self.world = self._make_world(self.np_random)
         self.agents = list(self.possible_agents)
+        self._has_reset = True
         self._targets = np.array([r.target for r in self.world.spec.robots], dtype=float)
         self._target_points = [tuple(t) for t in self._targets.tolist()]
         self._contacts_seen = 0
@@ -225,14 +254,35 @@ class SURParallelEnv(ParallelEnv):
         )
 
     def step(self, actions: dict[str, Any]):
-        """Advance one control period; finished robots leave ``agents`` (see Episode End)."""
+        """Advance one control period; finished robots leave ``agents`` (see Episode End).
+
+        Every live agent needs an action; see "Input contract" in the class docstring for what
+        is accepted and what raises."""
+        if not self._has_reset:
+            raise ResetNeeded("step() before reset(): call reset() first")
+        if not self.agents:
+            raise ResetNeeded("step() with no live agents: the episode has ended; call reset()")
+        if not isinstance(actions, Mapping):
+            raise ValueError(
+                f"actions={show(actions)} must be a dict {{agent: action}} for agents {self.agents}"
+            )
         surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
         xmax, nmax = self._max_surge_n, self._max_yaw_nm
         for agent, action in actions.items():
-            if agent in self.agents:  # actions for finished or unknown agents are ignored
-                i = self._index[agent]
-                surge[i] = min(max(float(action[0]), -1.0), 1.0) * xmax
-                yaw[i] = min(max(float(action[1]), -1.0), 1.0) * nmax
+            i = self._index.get(agent)
+            if i is None:
+                raise ValueError(
+                    f"step(): unknown agent {show(agent)}; the agents are {self.possible_agents}"
+                )
+            if action is None and agent not in self.agents:
+                continue  # PettingZoo's action for an agent that has finished
+            x, n = _action(agent, action)
+            if agent in self.agents:  # a finished robot stays parked, its jets off
+                surge[i] = min(max(x, -1.0), 1.0) * xmax
+                yaw[i] = min(max(n, -1.0), 1.0) * nmax
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"step(): no action for live agent(s) {missing}")
         world = self.world
         world.step(surge, yaw)
         obs = self._observe()
@@ -341,20 +391,31 @@ class SURParallelEnv(ParallelEnv):
             self._window = None
 
 
-def _positive(settings: dict[str, Any], key: str, kind: type) -> Any:
-    """``settings[key]`` as ``kind``, or a one-line error unless it is a number above zero."""
-    value = settings[key]
+def _action(agent: str, action: Any) -> tuple[float, float]:
+    """An agent's action as (X, N) fractions, or a ``ValueError`` naming the agent and the
+    expected shape: it must be two finite numbers (an array, list or tuple)."""
+    if type(action) is np.ndarray and action.shape == (2,) and action.dtype.kind == "f":
+        x, n = action.tolist()  # the common case, without a copy
+    else:
+        try:
+            array = np.asarray(action)
+        except (TypeError, ValueError):
+            array = None
+        if array is None or array.shape != (2,) or array.dtype.kind not in "iuf":
+            raise ValueError(
+                f"action of {agent}={show(action)} must be 2 numbers [X, N] "
+                f"(Box(-1, 1, (2,), float32)), got {_kind(action)}"
+            )
+        x, n = array.astype(float).tolist()
+    if not (math.isfinite(x) and math.isfinite(n)):
+        raise ValueError(f"action of {agent}=[{x:g}, {n:g}] must be finite (Box(-1, 1, (2,)))")
+    return x, n
+
+
+def _kind(action: Any) -> str:
+    """What an action was, for an error message: its type, and its shape if it has one."""
     try:
-        number = kind(value)
-    except (TypeError, ValueError):
-        number = None
-    if (
-        number is None
-        or number <= 0
-        or isinstance(value, bool)
-        or (kind is int and number != value)
-    ):
-        raise ConfigError(
-            f"{key}={value!r} must be {'a whole number' if kind is int else 'a number'} > 0"
-        )
-    return number
+        shape = np.shape(action)
+    except ValueError:  # a ragged sequence
+        shape = None
+    return f"{type(action).__name__} of shape {shape}" if shape else type(action).__name__

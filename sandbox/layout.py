@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy import ndimage
 
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule, ruled, show, validate
 from sandbox.shapes import Circle, Obstacle, Rect
 
 Bounds = tuple[float, float, float, float]  # xmin, ymin, xmax, ymax (m)
@@ -29,23 +29,32 @@ class LayoutError(ConfigError):
 
 @dataclasses.dataclass(frozen=True)
 class FieldSpec:
-    """How to draw a random field: counts and sizes in metres."""
+    """How to draw a random field: counts and sizes in metres, each checked by its rule."""
 
-    count: int
-    size_range_m: tuple[float, float] = (0.08, 0.2)  # circle radius / rectangle half-side
-    rect_fraction: float = 0.3  # share of rectangles among the obstacles
-    min_gap_m: float = 0.05  # free space between two obstacles' bounding circles
-    wall_gap_m: float = 0.05  # free space between an obstacle and the tank wall
-    keepout_m: float = 0.45  # radius kept clear around every start and target
-    max_layouts: int = 50  # layouts drawn before giving up
-    cell_m: float = 0.02  # occupancy grid resolution for the solvability check
+    count: int = ruled(kind=int, ge=0, le=10_000)
+    size_range_m: tuple[float, float] = ruled((0.08, 0.2), gt=0, le=10, unit="m", length=2)
+    rect_fraction: float = ruled(0.3, ge=0, le=1)  # share of rectangles among the obstacles
+    min_gap_m: float = ruled(0.05, ge=0, le=10, unit="m")  # between bounding circles
+    wall_gap_m: float = ruled(0.05, ge=0, le=10, unit="m")  # between an obstacle and the wall
+    keepout_m: float = ruled(0.45, ge=0, le=10, unit="m")  # clear around starts and targets
+    max_layouts: int = ruled(50, kind=int, ge=1, le=10_000)  # layouts drawn before giving up
+    cell_m: float = ruled(0.02, ge=0.005, le=1, unit="m")  # solvability grid resolution
 
     def __post_init__(self) -> None:
-        if not isinstance(self.count, int) or isinstance(self.count, bool) or self.count < 0:
-            raise ConfigError(f"obstacles={self.count!r} must be a whole number >= 0")
+        try:
+            object.__setattr__(self, "count", COUNT.check(self.count, "obstacles"))
+        except ConfigError:
+            raise ConfigError(f"obstacles={show(self.count)} must be a whole number >= 0") from None
+        validate(self, "scenario.field")
         lo, hi = self.size_range_m
-        if not 0 < lo <= hi:
-            raise ConfigError(f"obstacle size_range_m={self.size_range_m} must be 0 < min <= max")
+        if not lo <= hi:
+            raise ConfigError(
+                f"scenario.field.size_range_m={show(list(self.size_range_m))} must be "
+                "[min, max] with 0 < min <= max (m)"
+            )
+
+
+COUNT = Rule(int, ge=0, le=10_000)
 
 
 def free_space(

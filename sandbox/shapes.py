@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,16 +68,22 @@ Obstacle = Circle | Rect
 
 def make_obstacle(spec: dict) -> Obstacle:
     """Build an obstacle from a config entry: ``{circle: [x, y, r]}`` or
-    ``{rect: [x, y, width, height]}`` / ``{rect: [x, y, width, height, angle_deg]}`` (m, deg)."""
-    try:
-        if "circle" in spec:
-            x, y, r = (float(v) for v in spec["circle"])
-            return Circle(x, y, r)
-        if "rect" in spec:
-            x, y, w, h, *rest = (float(v) for v in spec["rect"])
+    ``{rect: [x, y, width, height]}`` / ``{rect: [x, y, width, height, angle_deg]}`` (m, deg),
+    every number finite and every size above zero."""
+    kind = "circle" if "circle" in spec else "rect"
+    values = spec.get(kind)
+    sizes = {"circle": (3,), "rect": (4, 5)}[kind]
+    if isinstance(values, list | tuple) and len(values) in sizes:
+        try:
+            numbers = Rule(length=len(values)).check(values, kind)
+        except ConfigError:
+            numbers = None
+        if numbers is not None and min(numbers[2:4]) > 0:
+            if kind == "circle":
+                return Circle(*numbers)
+            x, y, w, h, *rest = numbers
             return Rect(x, y, w / 2, h / 2, math.radians(rest[0]) if rest else 0.0)
-    except (TypeError, ValueError):
-        pass
     raise ConfigError(
         f"obstacle {spec!r} must be {{circle: [x, y, r]}} or {{rect: [x, y, w, h(, angle_deg)]}}"
+        ", finite numbers with r, w, h > 0 (m)"
     )

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from gymnasium.error import ResetNeeded
 
 import sandbox
 from sandbox import contract
@@ -61,7 +62,8 @@ def test_an_arrived_robot_terminates_and_leaves_the_agents():
     assert terms["sur_0"] and not truncs["sur_0"] and infos["sur_0"]["reached"]
     assert env.agents == []
     assert total > 10.0 * 0.2  # progress over ~0.25 m plus the arrival bonus, minus time
-    assert env.step({}) == ({}, {}, {}, {}, {})
+    with pytest.raises(ResetNeeded, match="no live agents"):  # no phantom step
+        env.step({})
 
 
 def test_terminate_on_collision_ends_the_episode_at_the_first_touch():
@@ -184,14 +186,14 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
         ({"scenario": "random", "obstacles": -3}, "obstacles=-3 must be a whole number"),
         ({"scenario": "random", "obstacles": 2.5}, "obstacles=2.5 must be a whole number"),
         ({"scenario": "front", "robots": 3}, "robots=3 cannot be set"),
-        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1 must be a number > 0"),
-        ({"scenario": "front", "substeps": 0}, "substeps=0 must be a whole number > 0"),
-        ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a number"),
+        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1 must be a finite number > 0"),
+        ({"scenario": "front", "substeps": 0}, "substeps=0 must be a whole number in [1, 1000]"),
+        ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a finite"),
         ({"scenario": "front", "obstacles": [{"circle": [1, 1]}]}, "must be {circle: [x, y, r]}"),
         ({"scenario": "front", "target": [2.25, 0.95]}, "target=[2.25, 0.95] is outside"),
         ({"scenario": "front", "sonar": {"mount_deg": [90]}}, "must give four beams"),
         ({"scenario": "front", "render_mode": "ascii"}, "render_mode='ascii' must be one of"),
-        ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be >= 1"),
+        ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be a whole number in"),
         ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),
     ],
 )
