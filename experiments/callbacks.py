@@ -5,8 +5,10 @@ file's header; when it ends it gathers every job folder of the sweep (jobs that 
 or in an earlier run into the same folder, and jobs that failed) and writes, into the sweep
 folder, ``episodes.csv`` (all rows), ``summary``, ``comparison`` (each as .csv, .md, .tex),
 ``verdict.txt`` and the figures, and prints the summary, the verdicts and the failed jobs.
-Hydra 1.3 turns an exception in a callback into a warning, so the exit status of a sweep with
-failed jobs is set by the entry point from ``failures()``.
+It refuses to pool two rows of the same (condition, agent, seed, robot): that means two studies
+share the folder. Hydra 1.3 turns an exception in a callback into a warning, so the sweep's
+``failed.json`` records failed jobs and a failed aggregate alike, and the entry point reads
+its exit status from that file.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import dataclasses
 import json
 import logging
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -23,20 +26,13 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 from experiments import job, progress, tables
-from experiments.cli import grid
+from experiments.cli import first_line, grid
 from experiments.episode import load_episodes
 
 log = logging.getLogger(__name__)
 
 SHOWN = ("n", "success_rate", "time_s_mean", "path_length_m_mean", "min_clearance_m_mean")
 """Summary columns printed to the terminal, after the condition keys and agent."""
-
-_failed_sweeps: list[Path] = []
-
-
-def failures() -> list[Path]:
-    """Sweep folders of this process whose aggregate found a failed or missing job."""
-    return list(_failed_sweeps)
 
 
 def point_link(link: Path, target: Path) -> None:
@@ -81,6 +77,27 @@ def job_folders(sweep_dir: Path) -> list[Path]:
     return sorted(p.parent for p in sweep_dir.rglob(".hydra") if p.parent != sweep_dir)
 
 
+def finished_jobs(sweep_dir: Path) -> list[Path]:
+    """The job folders of a sweep that hold a finished job."""
+    return [f for f in job_folders(sweep_dir) if (f / job.DONE).is_file()]
+
+
+class DuplicateRows(ValueError):
+    """Two job folders of one sweep hold rows of the same condition, agent, seed and robot."""
+
+
+def check_unique(episodes: pd.DataFrame) -> None:
+    """Raise ``DuplicateRows`` if any (condition, agent, seed, robot) appears twice."""
+    keys = [*job.CONDITION, *tables.IDENTITY]
+    twice = episodes[episodes.duplicated(keys, keep=False)]
+    if not twice.empty:
+        raise DuplicateRows(
+            f"{len(twice)} rows repeat a (condition, agent, seed, robot), in jobs "
+            f"{sorted(twice['job'].unique())}: the folder holds two runs with different "
+            "overrides; nothing was pooled"
+        )
+
+
 def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, str]]:
     """The sweep's rows (with a ``job`` column, the job folder's path in the sweep), scenes and
     trajectories by ``"<job>/<agent>/<seed>"``, and the jobs that failed or never finished."""
@@ -96,6 +113,8 @@ def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, st
         else:
             failed[name] = "did not finish (no episodes.csv, no failed.json)"
     episodes = job.sort_rows(pd.concat(frames, ignore_index=True)) if frames else pd.DataFrame()
+    if not episodes.empty:
+        check_unique(episodes)
     return episodes, scenes, failed
 
 
@@ -162,18 +181,17 @@ class Aggregate(Callback):
 
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
         params = OmegaConf.to_container(config.hydra.sweeper.params or {})
-        overrides = list(config.hydra.overrides.task)
-        progress.start(Path(config.hydra.sweep.dir), len(grid(params, overrides)))
+        jobs = grid(params, list(config.hydra.overrides.task))
+        progress.start(Path(config.hydra.sweep.dir), None if jobs is None else len(jobs))
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
         try:
-            outcome = self.finish(sweep_dir)
-        except Exception:
-            _failed_sweeps.append(sweep_dir)
-            raise
-        if outcome.failed:
-            _failed_sweeps.append(sweep_dir)
+            self.finish(sweep_dir)
+        except Exception as error:  # recorded for the exit status, said in one line
+            message = f"{type(error).__name__}: {first_line(error)}"
+            job.write_json({"aggregate": message}, sweep_dir / job.FAILED)
+            print(f"error: the tables were not written: {message}", file=sys.stderr, flush=True)
 
     def finish(self, sweep_dir: Path) -> Outcome:
         """Aggregate the sweep and print its report; what it found."""

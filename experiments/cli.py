@@ -1,34 +1,47 @@
 """What the entry points share: the results-folder resolvers, one-line errors, checks before launch.
 
-Left alone, Hydra prints a missing config or a bad override over several lines with a hint about
-HYDRA_FULL_ERROR, and a ``ConfigError`` raised inside a job as a traceback. ``main`` runs an entry
-point so that bad input ends as one line ``error: ...`` on stderr with exit status 2; any other
-exception (a bug) keeps its traceback. ``HYDRA_FULL_ERROR=1`` shows the traceback of everything.
-
-``preflight`` composes every job of a sweep the way Hydra's basic sweeper will, and builds each
-job's environment and controller once, so that an unknown agent, a bad obstacle count or a
-target outside the tank stops the sweep before any job starts.
+Bad input ends as one line ``error: ...`` on stderr with exit status 2, before any folder is made
+or ``results/latest`` moves: ``preflight`` composes every job of a run or sweep with Hydra's
+public compose API and the override parser, checks each one (the entry point's ``check``, which
+builds the job's environment and controller once without stepping them: a dry build), checks
+the launcher's settings, that the results folder can be written, and that a resumed sweep
+folder was run with the same overrides. Only then does the entry point hand over to Hydra.
+``main`` turns a bad-input error into the one line (``HYDRA_FULL_ERROR=1`` keeps the traceback)
+and Ctrl-C into one line and exit status 130; any other exception (a bug) keeps its traceback.
+Inside a Hydra task, ``bad_input_exits`` does the same for a bad value found only there.
 """
 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
+import itertools
 import os
+import re
+import shlex
 import sys
+import tempfile
 from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
 from typing import Any
 
-from hydra.errors import HydraException, MissingConfigException
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.core.override_parser.types import Override, ValueType
+from hydra.errors import HydraException, MissingConfigException, OverrideParseException
+from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule
 
 BAD_INPUT = 2
 """Exit status of a run stopped by bad input."""
 
 FAILED = 1
 """Exit status of a sweep in which some job failed."""
+
+INTERRUPTED = 130
+"""Exit status after Ctrl-C (128 + SIGINT), as shells report it."""
 
 BAD_INPUT_ERRORS = (ConfigError, HydraException, OmegaConfBaseException)
 """Exceptions that mean the user's input is wrong, not the program."""
@@ -39,8 +52,17 @@ HINTS = {
 }
 """What to add to a missing config's message: how to get an optional one."""
 
+QUOTING = (
+    "a value with brackets, commas or spaces needs quotes, in the shell and for Hydra: "
+    """'reference="fuzzy[table=printed]"'"""
+)
+"""What to add to an override that does not parse."""
+
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
+
+N_JOBS = Rule(int, ge=-1)
+"""joblib's worker count: -1 for one per core, else at least 1 (0 is refused below)."""
 
 
 def register_resolvers() -> None:
@@ -69,38 +91,51 @@ def one_line(error: BaseException) -> str:
             return f"{group}={name!r} is unknown; choose one of {sorted(error.options)}{hint}"
         if group:
             return f"{group}={name!r} is unknown: there is no conf/{error.missing_cfg_file}.yaml"
-    parts = [str(error).strip().splitlines()[0]] if str(error).strip() else [type(error).__name__]
+    if isinstance(error, OverrideParseException):
+        return f"cannot parse the override {error.override}: {first_line(error)}; {QUOTING}"
+    parts = [first_line(error)]
     if isinstance(error.__cause__, OmegaConfBaseException | ConfigError):
-        parts.append(str(error.__cause__).strip().splitlines()[0])
+        parts.append(first_line(error.__cause__))
     return " ".join(parts)
 
 
-_deferred: list[BaseException] = []
+def first_line(error: BaseException) -> str:
+    """The first line of an error's message, or its type's name if it has none."""
+    text = str(error).strip()
+    return text.splitlines()[0] if text else type(error).__name__
+
+
+def full_errors() -> bool:
+    """Whether the user asked Hydra for full tracebacks (``HYDRA_FULL_ERROR=1``)."""
+    return os.environ.get("HYDRA_FULL_ERROR") == "1"
 
 
 @contextlib.contextmanager
-def deferred_errors() -> Iterator[None]:
-    """Keep a bad-input error raised inside a Hydra task for ``main`` to report once Hydra has
-    returned: raised through Hydra, it would first print a line of its own about the job."""
+def bad_input_exits() -> Iterator[None]:
+    """Inside a Hydra task: a bad-input error prints its one line and exits with ``BAD_INPUT``
+    (``SystemExit`` passes through Hydra, which would otherwise print a report of its own)."""
     try:
         yield
     except BAD_INPUT_ERRORS as error:
-        _deferred.append(error)
+        if full_errors():
+            raise
+        print(f"error: {one_line(error)}", file=sys.stderr)
+        raise SystemExit(BAD_INPUT) from None
 
 
 def main(entry: Callable[[], int | None]) -> None:
-    """Run ``entry`` and exit with its status (None: 0), or with ``BAD_INPUT`` and one line."""
-    full_errors = os.environ.get("HYDRA_FULL_ERROR") == "1"
-    os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra re-raises instead of printing its own report
+    """Run ``entry`` and exit with its status (None: 0), with ``BAD_INPUT`` and one line for
+    bad input, or with ``INTERRUPTED`` and one line after Ctrl-C."""
     try:
         status = entry()
-        if _deferred:
-            raise _deferred.pop()
     except BAD_INPUT_ERRORS as error:
-        if full_errors:
+        if full_errors():
             raise
         print(f"error: {one_line(error)}", file=sys.stderr)
         sys.exit(BAD_INPUT)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        sys.exit(INTERRUPTED)
     sys.exit(status or 0)
 
 
@@ -112,58 +147,167 @@ def overrides_of(argv: Sequence[str]) -> list[str] | None:
     return [arg for arg in argv if not arg.startswith("-")]
 
 
-def grid(params: dict[str, Any], overrides: Sequence[str]) -> list[list[str]]:
+def grid(params: dict[str, Any], overrides: Sequence[str]) -> list[list[str]] | None:
     """The overrides of every job that Hydra's basic sweeper makes of ``hydra.sweeper.params``
     and the command-line ``overrides``: their product, a key given on the command line
-    replacing its entry in ``params``."""
-    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
-    from hydra.core.override_parser.overrides_parser import OverridesParser
-
+    replacing its entry in ``params``; None for a ``glob()`` sweep, which needs the config
+    tree to expand."""
     lines = [f"{key}={value}" for key, value in params.items()] + list(overrides)
-    parsed = OverridesParser.create().parse_overrides(lines)
-    (jobs,) = BasicSweeper.split_arguments(parsed, None)
-    return jobs
+    axes: dict[str, list[str]] = {}
+    for override in OverridesParser.create().parse_overrides(lines):
+        key = override.get_key_element()
+        if not override.is_sweep_override():
+            axes[key] = [f"{key}={override.get_value_element_as_str()}"]
+        elif override.value_type == ValueType.GLOB_CHOICE_SWEEP:
+            return None
+        elif override.is_discrete_sweep():
+            axes[key] = [f"{key}={value}" for value in override.sweep_string_iterator()]
+        else:
+            raise HydraException(f"{override.input_line}: the basic sweeper takes lists only")
+    return [list(job) for job in itertools.product(*axes.values())]
 
 
-def sweep_jobs(config_name: str, overrides: Sequence[str]) -> list[list[str]] | None:
-    """The overrides of every job of a sweep of ``config_name`` with the command-line
-    ``overrides``, or None if the config picks another sweeper than Hydra's basic one.
-    Needs an initialised Hydra (``initialize_config_module``)."""
-    from hydra import compose
-    from hydra.core.override_parser.overrides_parser import OverridesParser
+@dataclasses.dataclass
+class Plan:
+    """What ``preflight`` found: every job's overrides and composed config (without its
+    ``hydra`` node), the run or sweep folder, and whether it is a sweep."""
 
-    parsed = OverridesParser.create().parse_overrides(list(overrides))
-    fixed = [o.input_line for o in parsed if not o.is_sweep_override()]
-    master = compose(config_name, overrides=fixed, return_hydra_config=True)
-    if not master.hydra.sweeper._target_.endswith(".BasicSweeper"):
-        return None
-    return grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
+    jobs: list[tuple[list[str], DictConfig]]
+    folder: Path
+    multirun: bool
 
 
 def preflight(
     config_name: str, argv: Sequence[str], check: Callable[[DictConfig, DictConfig], None]
-) -> int:
-    """Compose every job of the sweep and ``check(config, hydra.runtime.choices)``, which raises
-    ``ConfigError`` for bad input; the number of jobs checked. Skipped (0) when ``argv`` holds
-    Hydra flags or another sweeper is configured."""
+) -> Plan | None:
+    """Compose every job of the run or sweep and ``check(config, hydra.runtime.choices)``,
+    which raises ``ConfigError`` for bad input; then check the launcher, the results folder and,
+    for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds Hydra flags
+    or another sweeper than the basic one is configured."""
     from hydra import compose, initialize_config_module
 
     overrides = overrides_of(argv)
     if overrides is None:
-        return 0
+        return None
+    parsed = OverridesParser.create().parse_overrides(overrides)
     with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
-        jobs = sweep_jobs(config_name, overrides)
-        for job in jobs or []:
-            cfg = compose(config_name, overrides=job, return_hydra_config=True)
-            choices = cfg.hydra.runtime.choices
-            with open_dict(cfg):
-                del cfg["hydra"]
-            try:
-                check(cfg, choices)
-            except ConfigError as error:
-                raise ConfigError(f"{one_line(error)} (job {' '.join(job)})") from None
-            except (ValueError, TypeError) as error:  # a value of the wrong kind, deep down
-                raise ConfigError(
-                    f"{type(error).__name__}: {one_line(error)} (job {' '.join(job)})"
-                ) from None
-    return len(jobs or [])
+        fixed = [o.input_line for o in parsed if not o.is_sweep_override()]
+        master = compose(config_name, overrides=fixed, return_hydra_config=True)
+        multirun = master.hydra.mode == RunMode.MULTIRUN
+        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
+            return None
+        if multirun:
+            jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
+        else:
+            jobs = [overrides]
+        if jobs is None:
+            return None
+        checked = [(job, _checked(config_name, job, check, multirun)) for job in jobs]
+    _check_launcher(master)
+    folder = Path(master.hydra.sweep.dir if multirun else master.hydra.run.dir).absolute()
+    _check_writable(folder)
+    if multirun:
+        _check_resume(folder, parsed)
+    return Plan(checked, folder, multirun)
+
+
+def _checked(config_name: str, job: list[str], check, multirun: bool) -> DictConfig:
+    """Job ``job`` composed and checked; its config without the ``hydra`` node. An error
+    names the job when there are several."""
+    from hydra import compose
+
+    cfg = compose(config_name, overrides=job, return_hydra_config=True)
+    choices = cfg.hydra.runtime.choices
+    with open_dict(cfg):
+        del cfg["hydra"]
+    where = f" (job {' '.join(job)})" if multirun and job else ""
+    try:
+        check(cfg, choices)
+    except ConfigError as error:
+        raise ConfigError(f"{one_line(error)}{where}") from None
+    except (ValueError, TypeError) as error:  # a value of the wrong kind, deep down
+        raise ConfigError(f"{type(error).__name__}: {one_line(error)}{where}") from None
+    return cfg
+
+
+def _check_launcher(master: DictConfig) -> None:
+    """The joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker per core."""
+    if master.hydra.runtime.choices.get("hydra/launcher") != "joblib":
+        return
+    n_jobs = master.hydra.launcher.get("n_jobs")
+    try:
+        good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0
+    except ConfigError:
+        good = False
+    if not good:
+        raise ConfigError(
+            f"hydra.launcher.n_jobs={n_jobs} must be a whole number >= 1, or -1 for one per core"
+        )
+
+
+def _check_writable(folder: Path) -> None:
+    """Refuse a results folder that cannot be made or written (``$SUR_RESULTS`` on a read-only
+    mount, under a file, in /proc): found now, before the run starts. Nothing is created but
+    a temporary file, in the nearest folder that exists."""
+    place = folder
+    while not place.exists() and place != place.parent:
+        place = place.parent
+    try:
+        if not place.is_dir():
+            raise NotADirectoryError(20, "Not a directory", str(place))
+        with tempfile.TemporaryFile(dir=place):
+            pass
+    except OSError as error:
+        reason = error.strerror or type(error).__name__
+        raise ConfigError(
+            f"results folder {folder} cannot be written ({reason}: {place}); "
+            "set SUR_RESULTS to a writable folder"
+        ) from None
+
+
+def _check_resume(folder: Path, parsed: list[Override]) -> None:
+    """Refuse to resume into a sweep folder run with other overrides: its finished jobs would
+    be pooled with jobs of another study. Hydra's own ``multirun.yaml`` records them."""
+    record = folder / "multirun.yaml"
+    if not record.is_file():
+        return
+    before = _by_key(OmegaConf.load(record).hydra.overrides.task)
+    now = _by_key([o.input_line for o in parsed if not o.is_hydra_override()])
+    differ = sorted(k for k in before.keys() | now.keys() if before.get(k) != now.get(k))
+    if differ:
+        shown = "; ".join(
+            f"{k}: {before.get(k, '(not set)')} then, {now.get(k, '(not set)')} now" for k in differ
+        )
+        raise ConfigError(
+            f"hydra.sweep.dir={folder} holds a sweep run with other overrides ({shown}); "
+            "resume it with the same overrides, or leave out hydra.sweep.dir for a new sweep"
+        )
+
+
+def _by_key(lines: Sequence[str]) -> dict[str, str]:
+    """Overrides as key -> value text, as the parser reads them (a list sweep's values joined
+    by commas)."""
+    return {
+        o.get_key_element(): _text(o) for o in OverridesParser.create().parse_overrides(list(lines))
+    }
+
+
+def _text(override: Override) -> str:
+    if not override.is_sweep_override():
+        return override.get_value_element_as_str()
+    if override.is_discrete_sweep() and override.value_type != ValueType.GLOB_CHOICE_SWEEP:
+        return ",".join(override.sweep_string_iterator())
+    return override.input_line.split("=", 1)[1]
+
+
+def hydra_value(text: str) -> str:
+    """``text`` as a value of Hydra's override grammar: as it is when it is a plain path,
+    else quoted (a path may hold spaces, brackets or commas)."""
+    if re.fullmatch(r"[\w/.:@+-]+", text):
+        return text
+    return "'" + text.replace("\\", "\\\\").replace("'", "\\'") + "'"
+
+
+def command(module: str, argv: Sequence[str]) -> str:
+    """The shell command that runs ``python -m module`` with ``argv``."""
+    return " ".join(["python", "-m", module, *map(shlex.quote, argv)])

@@ -37,6 +37,7 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
+from experiments import progress
 from experiments.episode import Episode, run_episode, save_episodes
 from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
@@ -78,6 +79,13 @@ def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
         elif key not in SHOWN | NOT_CONDITIONS and not key.startswith("hydra"):
             variant.append(override.lstrip("+~"))
     return ",".join(sorted(agent)), ",".join(sorted(variant))
+
+
+def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
+    """The agent's label in the tables: its config's ``label`` and, in brackets, the job's own
+    ``agent.*`` overrides (``fuzzy[table=printed]``)."""
+    own = split_overrides(overrides)[0]
+    return f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
 
 
 FLOAT_FORMAT = "%.9g"
@@ -238,16 +246,9 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         return JobResult(name, "skipped", 0, 0.0)
     folder.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    every = max(1, cfg.seeds // 5) if isinstance(cfg.seeds, int) else 1
-
-    def progress(done: int, total: int) -> None:
-        if done % every == 0 or done == total:
-            rate = done / (time.perf_counter() - start)
-            eta = (total - done) / rate
-            log.info("%s: episode %d/%d, %.1f ep/s, ETA %.0f s", name, done, total, rate, eta)
-
     try:
-        frame, episodes = run_episodes(cfg, scenario, on_episode=progress)
+        with progress.Heartbeat(name, cfg.seeds) as beat:
+            frame, episodes = run_episodes(cfg, scenario, on_episode=beat.episode)
         keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))
         write_csv(frame, folder / EPISODES)
@@ -257,6 +258,8 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         (folder / FAILED).unlink(missing_ok=True)
         return JobResult(name, "done", len(episodes), seconds)
     except Exception as error:  # a job must not raise, or Hydra drops the aggregate
+        if interrupted(error):  # Ctrl-C inside a compiled kernel: not the job's failure
+            raise KeyboardInterrupt from error
         message = f"{type(error).__name__}: {(str(error).strip().splitlines() or [''])[0]}"
         log.error("%s: failed: %s", name, message)
         for stale in (DONE, EPISODES, TRAJECTORIES):
@@ -264,3 +267,15 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         record = {"job": name, "error": message, "traceback": traceback.format_exc()}
         write_json(record, folder / FAILED)
         return JobResult(name, "failed", 0, time.perf_counter() - start)
+
+
+def interrupted(error: BaseException) -> bool:
+    """Whether ``error`` came from a Ctrl-C: numba reports a KeyboardInterrupt raised inside a
+    compiled function as a ``SystemError`` caused by it."""
+    seen = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return False

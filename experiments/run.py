@@ -6,12 +6,14 @@ line. It writes ``episodes.csv`` and ``summary.csv`` (and ``.md``) into
 ``results/run/<timestamp>_<pid>/`` and prints each metric's mean with its 95 % CI. With
 ``render=gif`` (or ``mp4``) the first episode is also saved as an animation, and the figures of
 ``experiments.figures`` (trajectories, path and time, cross-track) go to ``figures/``. Bad
-input ends with one line and exit status 2.
+input ends with one line and exit status 2, found before the run folder is made
+(``cli.preflight``).
 """
 
 from __future__ import annotations
 
 import logging
+import sys
 from pathlib import Path
 
 import hydra
@@ -19,7 +21,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from experiments import callbacks, cli, job, tables
+from experiments import callbacks, cli, job, progress, tables
 from experiments.metrics import REACHED_ONLY
 from sandbox.params import ConfigError
 from sandbox.record import Frames, check_path, save_animation
@@ -68,9 +70,23 @@ def metrics_table(summary: pd.DataFrame) -> pd.DataFrame:
 
 @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="run")
 def run(cfg: DictConfig) -> None:
-    """The Hydra task: ``run_condition``, its bad-input errors left for ``cli.main``."""
-    with cli.deferred_errors():
+    """The Hydra task: ``run_condition``; a bad value found only now still ends in one line."""
+    with cli.bad_input_exits():
         run_condition(cfg)
+
+
+def check(cfg: DictConfig, choices: DictConfig) -> None:
+    """What ``preflight`` runs: the job's dry build and the ``render`` setting."""
+    job.check(cfg, choices.scenario)
+    animation_path(cfg, Path("."))
+
+
+def launch(argv: list[str]) -> int:
+    """Check the run with the command line ``argv``, then run it; the exit status."""
+    cli.preflight("run", argv, check)
+    sys.argv[1:] = argv  # what hydra.main reads
+    run()
+    return 0
 
 
 def run_condition(cfg: DictConfig) -> None:
@@ -80,10 +96,8 @@ def run_condition(cfg: DictConfig) -> None:
     animation = animation_path(cfg, folder)
     frames = Frames() if animation else None
 
-    def progress(done: int, total: int) -> None:
-        log.info("episode %d/%d", done, total)
-
-    rows, episodes = job.run_episodes(cfg, scenario, frames=frames, on_episode=progress)
+    with progress.Heartbeat("run", cfg.seeds) as beat:
+        rows, episodes = job.run_episodes(cfg, scenario, frames=frames, on_episode=beat.episode)
     job.write_csv(rows, folder / job.EPISODES)
     summary = tables.summary(rows)
     job.write_csv(summary, folder / "summary.csv")
@@ -102,4 +116,4 @@ def run_condition(cfg: DictConfig) -> None:
 
 
 if __name__ == "__main__":
-    cli.main(run)
+    cli.main(lambda: launch(sys.argv[1:]))

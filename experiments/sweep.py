@@ -7,17 +7,25 @@
 ``sonar.noise_std_m=0,0.01``, ``seeds=10``); a study is ``experiment=paper_fig8``.
 
 Before Hydra launches anything, every job's config is composed and its environment and
-controller built once (``cli.preflight``), so bad input stops the sweep with one line. Each
-Hydra job is one condition (``job.run_job``) and runs in the launcher's workers (joblib, one
-per core, by default; ``hydra/launcher=basic|submitit_local|submitit_slurm|ray``). Results
-go to ``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
-Exit status: 0, 1 if a job failed (the tables hold the others), 2 for bad input.
+controller built once (``cli.preflight``), and ``reference`` must name one of the sweep's
+agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
+to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
+files. Each Hydra job is one condition (``job.run_job``) and runs in the launcher's workers
+(joblib, one per core, by default; ``hydra/launcher=basic|submitit_local|submitit_slurm|ray``);
+a worker on this machine exits within a second once the sweep's main process is gone. Results go to
+``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
+Exit status: 0, 1 if a job failed (the tables hold the others), 2 for bad input, 130 after
+Ctrl-C (with the command that resumes the sweep).
 """
 
 from __future__ import annotations
 
 import logging
+import os
+import socket
 import sys
+import threading
+import time
 from pathlib import Path
 
 import hydra
@@ -25,31 +33,122 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
 from experiments import callbacks, cli, job, progress
+from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
 
 cli.register_resolvers()
 
+MAIN_PID = "SUR_SWEEP_MAIN"
+"""Environment variable ``<host>:<pid>`` of the sweep's main process, set by ``launch`` and so
+inherited by every worker process it starts on this machine."""
+
+WATCHER = "sur-sweep-watcher"
+"""Name of the thread that ends a worker whose sweep has died."""
+
 
 def run_one(cfg: DictConfig) -> None:
     """The Hydra task: one condition into its job folder; logs a progress line when done."""
+    exit_with_sweep()
     hc = HydraConfig.get()
-    own, variant = job.split_overrides(hc.overrides.task)
     with open_dict(cfg):
-        cfg.agent.label = f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
-        cfg.variant = variant
+        cfg.agent.label = job.agent_label(cfg, hc.overrides.task)
+        cfg.variant = job.split_overrides(hc.overrides.task)[1]
     folder, sweep_dir = Path(hc.runtime.output_dir), Path(hc.sweep.dir)
     name = folder.relative_to(sweep_dir.absolute()).as_posix()
     result = job.run_job(cfg, folder, hc.runtime.choices.scenario, name)
     log.info(progress.job_ended(sweep_dir, name, result.status, result.episodes, result.seconds))
 
 
+def exit_with_sweep() -> None:
+    """In a worker process on the sweep's machine (joblib, submitit_local, a local Ray), end
+    the process within a second once the sweep's main process is gone (``kill -9``), instead
+    of running the queued jobs and idling. Jobs in the main process itself, or on another
+    machine (SLURM, a Ray cluster), are left alone."""
+    host, _, pid = os.environ.get(MAIN_PID, "").rpartition(":")
+    if not pid.isdigit() or host != socket.gethostname() or int(pid) == os.getpid():
+        return
+    main_pid = int(pid)
+    if not alive(main_pid):
+        os._exit(cli.INTERRUPTED)
+    if any(thread.name == WATCHER for thread in threading.enumerate()):
+        return
+
+    def watch() -> None:
+        while alive(main_pid):
+            time.sleep(0.5)
+        os._exit(cli.INTERRUPTED)
+
+    threading.Thread(target=watch, name=WATCHER, daemon=True).start()
+
+
+def alive(pid: int) -> bool:
+    """Whether process ``pid`` runs (a zombie, killed but not yet reaped, does not)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:  # no /proc (macOS): trust the signal
+        return True
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def check(cfg: DictConfig, choices: DictConfig) -> None:
+    """What ``preflight`` runs for each job: ``job.check``, a dry build of its env."""
+    job.check(cfg, choices.scenario)
+
+
+def check_reference(plan: cli.Plan, argv: list[str]) -> None:
+    """``reference=`` given on the command line must be the label of an agent of the sweep.
+    Left at its default and absent from a sweep of several agents, it only costs the
+    comparison table: a warning says so, and the sweep runs."""
+    reference = plan.jobs[0][1].get("reference")
+    labels = sorted({job.agent_label(c, overrides) for overrides, c in plan.jobs})
+    if reference is None or reference in labels:
+        return
+    message = f"reference={reference!r} must name an agent of the sweep: one of {labels}"
+    if any(arg.split("=", 1)[0].lstrip("+") == "reference" for arg in argv):
+        raise ConfigError(f"{message}; {cli.QUOTING}")
+    if len(labels) > 1:
+        print(f"warning: {message}; without it there is no comparison table", file=sys.stderr)
+
+
 def launch(config_name: str, argv: list[str]) -> int:
     """Check every job of the sweep ``config_name`` with the command line ``argv``, run the
-    multirun, and return the exit status: 1 if some job failed, else 0."""
-    cli.preflight(config_name, argv, lambda cfg, choices: job.check(cfg, choices.scenario))
-    hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)(run_one)()
-    return cli.FAILED if callbacks.failures() else 0
+    multirun into the folder the checks fixed, and return the exit status: 1 if some job
+    failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
+    plan = cli.preflight(config_name, argv, check)
+    if plan is not None:
+        check_reference(plan, argv)
+        os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"
+        if not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
+            argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
+    sys.argv[1:] = argv  # what hydra.main reads
+    try:
+        hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)(run_one)()
+    except KeyboardInterrupt:
+        if plan is None:
+            raise
+        print(interrupted(plan, argv), file=sys.stderr)
+        return cli.INTERRUPTED
+    if plan is None:
+        return 0
+    return cli.FAILED if (plan.folder / job.FAILED).is_file() else 0
+
+
+def interrupted(plan: cli.Plan, argv: list[str]) -> str:
+    """The line Ctrl-C leaves: jobs finished, and the exact command that resumes the sweep."""
+    done = len(callbacks.finished_jobs(plan.folder))
+    main = sys.modules["__main__"]
+    module = getattr(getattr(main, "__spec__", None), "name", None) or "experiments.sweep"
+    return (
+        f"interrupted: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; "
+        f"resume with: {cli.command(module, argv)}"
+    )
 
 
 if __name__ == "__main__":

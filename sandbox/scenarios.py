@@ -80,7 +80,7 @@ def _override(key: str, value: Any, cfg: dict[str, Any]) -> Any:
     ignore it: a mover speed without movers (the ring's own starts and targets are refused by
     its builder)."""
     if key == "obstacles":
-        return value if isinstance(value, list | tuple) else COUNT.check(value, key)
+        return value if isinstance(value, list | tuple) else _obstacle_count({key: value})
     if key == "obstacle_speed":
         if not cfg.get("movers"):
             raise ConfigError(

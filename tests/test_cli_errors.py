@@ -52,11 +52,12 @@ def test_bad_sweep_input_is_caught_before_any_job_starts(argv, words):
 
 
 def test_a_good_sweep_passes_the_checks_and_counts_its_jobs():
-    assert cli.preflight("sweep", ["obstacles=20,30"], check) == 4
+    plan = cli.preflight("sweep", ["obstacles=20,30"], check)
+    assert len(plan.jobs) == 4 and plan.multirun
 
 
 def test_hydra_flags_skip_the_checks():
-    assert cli.preflight("sweep", ["--cfg", "job", "agent=xyz"], check) == 0
+    assert cli.preflight("sweep", ["--cfg", "job", "agent=xyz"], check) is None
 
 
 def test_grid_lets_the_command_line_replace_a_swept_key():
