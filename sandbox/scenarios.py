@@ -272,7 +272,9 @@ def fixed(cfg, rng, hull) -> WorldSpec:
             "places its robots itself; use scenario=multi for N robots"
         )
     if cfg.get("target") is not None or cfg.get("start") is not None:
-        entries = [{**entries[0], **{k: cfg[k] for k in ("start", "target") if cfg.get(k)}}]
+        # The first robot's start and target; the others keep theirs.
+        given = {k: cfg[k] for k in ("start", "target") if cfg.get(k) is not None}
+        entries = [{**entries[0], **given}, *entries[1:]]
     for i, entry in enumerate(entries):
         start = _point(entry["start"], f"robots[{i}].start", bounds, hull)
         target = _point(entry["target"], f"robots[{i}].target", bounds, hull)
