@@ -48,8 +48,7 @@ class Heartbeat:
     def episode(self, done: int, total: int) -> None:
         """Called after each episode (``run_episodes``'s ``on_episode``)."""
         self.done = done
-        fifth = max(1, total // 5)
-        if done % fifth == 0 or done == total or self._silent() >= self.every_s:
+        if done % max(1, total // 5) == 0 or done == total:
             self._log()
 
     def _silent(self) -> float:

@@ -1,0 +1,262 @@
+"""Bad input and faults at the command line, found by an adversarial review (issue 9).
+
+The checks before launch run in-process (``cli.preflight``, fast). The error paths that only a
+real process shows (exit status, no folder left behind, Ctrl-C, ``kill -9``) run the entry
+points as subprocesses, as a user would.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import shlex
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from omegaconf import OmegaConf
+
+from experiments import callbacks, cli, job, progress, sweep
+from sandbox.params import ConfigError
+
+cli.register_resolvers()
+
+TINY = ["seeds=2", "env.max_time_s=20"]
+
+
+def preflight_error(*argv: str, config: str = "sweep") -> str:
+    """The one-line message of the error ``preflight`` raises for ``argv``."""
+    with pytest.raises(cli.BAD_INPUT_ERRORS) as caught:
+        cli.preflight(config, list(argv), sweep.check)
+    message = cli.one_line(caught.value)
+    assert "\n" not in message
+    return message
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["robot.jet_thrust_n=inf", "seeds=2", "obstacles=5"], ["robot.jet_thrust_n=inf"]),
+        (["scenario.current.speed_m_s=nan"], ["current.speed_m_s=nan"]),
+        (["scenario=front", "obstacle_speed=nan"], ["obstacle_speed=nan"]),
+        (["sonar.noise_std_m=inf"], ["sonar.noise_std_m=inf"]),
+        (["env.max_time_s=nan"], ["max_time_s=nan", "> 0"]),
+        (["robot.added_mass_kg=-7.67"], ["robot.added_mass_kg=-7.67"]),  # was SIGABRT
+        (["robot.friction=-5"], ["robot.friction=-5"]),  # was SIGABRT
+        (["env.terminate_on_collision=no"], ["terminate_on_collision='no'", "true or false"]),
+        (["sonar.rays=2.5"], ["sonar.rays=2.5", "whole number"]),
+        (["env.reward.progress_per_m=abc"], ["reward.progress_per_m='abc'"]),  # the dry build
+        (["env.substeps=1000000"], ["substeps=1000000"]),
+        (["robots=1000000", "scenario=multi"], ["robots=1000000"]),
+        (["hydra.launcher.n_jobs=0"], ["hydra.launcher.n_jobs=0", "or -1"]),
+        (["hydra.launcher.n_jobs=abc"], ["hydra.launcher.n_jobs=abc"]),
+    ],
+)
+def test_bad_values_stop_the_sweep_before_anything_is_built(argv, words):
+    message = preflight_error(*argv)
+    for word in words:
+        assert word in message
+
+
+def test_a_bad_value_for_a_single_run_is_named_without_a_job(tmp_path):
+    message = preflight_error("sonar.rays=2.5", config="run")
+    assert message.startswith("sonar.rays=2.5 must be") and "(job" not in message
+
+
+def plan_of(*argv: str) -> cli.Plan:
+    return cli.preflight("sweep", list(argv), sweep.check)
+
+
+def test_reference_must_name_an_agent_of_the_sweep():
+    with pytest.raises(ConfigError, match=r"reference='foo' must name an agent of the sweep"):
+        sweep.check_reference(plan_of("reference=foo"), ["reference=foo"])
+    argv = ['reference="fuzzy[table=printed]"', "agent=fuzzy", "agent.table=printed,graded"]
+    sweep.check_reference(plan_of(*argv), argv)  # the label with brackets, quoted: accepted
+
+
+def test_an_unquoted_label_with_brackets_names_the_override_and_how_to_quote_it():
+    message = preflight_error("reference=fuzzy[table=printed]")
+    assert "cannot parse the override reference=fuzzy[table=printed]" in message
+    assert """'reference="fuzzy[table=printed]"'""" in message
+
+
+@pytest.mark.parametrize("root", ["/proc/sur_sandbox", "{tmp}/a_file/results"])
+def test_an_unwritable_results_root_is_one_line(tmp_path, monkeypatch, root):
+    (tmp_path / "a_file").write_text("not a folder")
+    monkeypatch.setenv("SUR_RESULTS", root.format(tmp=tmp_path))
+    message = preflight_error("seeds=1")
+    assert "cannot be written" in message and "SUR_RESULTS" in message
+    assert not (tmp_path / "a_file").is_dir()
+
+
+def test_resuming_with_other_overrides_is_refused_naming_the_keys(tmp_path):
+    folder = tmp_path / "old_sweep"
+    folder.mkdir()
+    task = ["obstacles=10,20,30", "seeds=10"]
+    OmegaConf.save({"hydra": {"overrides": {"task": task}}}, folder / "multirun.yaml")
+    message = preflight_error("seeds=5", "obstacles=10", f"hydra.sweep.dir={folder}")
+    assert "holds a sweep run with other overrides" in message
+    assert "obstacles: 10,20,30 then, 10 now" in message and "seeds: 10 then, 5 now" in message
+    plan = plan_of(*task, f"hydra.sweep.dir={folder}", "hydra/launcher=basic")  # same: resumes
+    assert len(plan.jobs) == 6
+
+
+def write_job(sweep_dir: Path, name: str, rows: pd.DataFrame) -> None:
+    folder = sweep_dir / name
+    (folder / ".hydra").mkdir(parents=True)
+    job.write_csv(rows, folder / job.EPISODES)
+    (folder / job.TRAJECTORIES).write_bytes(b"")
+    job.write_json({"fingerprint": name}, folder / job.DONE)
+
+
+def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monkeypatch):
+    rows = pd.DataFrame(
+        [{**dict.fromkeys(job.CONDITION, "x"), "agent": "fuzzy", "seed": 0, "robot": 0}]
+    )
+    write_job(tmp_path, "seeds=10", rows)
+    write_job(tmp_path, "seeds=5", rows)
+    monkeypatch.setattr(callbacks, "load_episodes", lambda path: {})
+    with pytest.raises(callbacks.DuplicateRows, match=r"2 rows repeat .*\['seeds=10', 'seeds=5'\]"):
+        callbacks.collect(tmp_path)
+    config = OmegaConf.create({"hydra": {"sweep": {"dir": str(tmp_path)}}})
+    callbacks.Aggregate().on_multirun_end(config)
+    assert "DuplicateRows" in json.loads((tmp_path / job.FAILED).read_text())["aggregate"]
+    assert not (tmp_path / job.EPISODES).exists()  # nothing pooled
+
+
+def test_a_ctrl_c_inside_a_compiled_kernel_is_not_a_job_failure(tmp_path, monkeypatch):
+    def interrupted_kernel(*args, **kwargs):
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as error:  # what numba reports for it
+            raise SystemError(
+                "CPUDispatcher(<function>) returned a result with an error"
+            ) from error
+
+    monkeypatch.setattr(job, "run_episodes", interrupted_kernel)
+    cfg = OmegaConf.create({"seeds": 2, "agent": {"label": "fuzzy"}})
+    with pytest.raises(KeyboardInterrupt):
+        job.run_job(cfg, tmp_path, "random", "a_job")
+    assert not (tmp_path / job.FAILED).exists()
+
+
+def test_a_long_episode_still_logs_progress_every_few_seconds(caplog):
+    caplog.set_level(logging.INFO, logger=progress.__name__)
+    with progress.Heartbeat("a_job", total=100_000, every_s=0.2) as beat:
+        time.sleep(0.9)  # one long episode
+        beat.episode(1, 100_000)  # not a fifth of them: no line of its own
+        time.sleep(0.5)
+    running = [r.message for r in caplog.records if "running" in r.message]
+    assert len(running) >= 5
+    assert running[0].startswith("a_job: episode 0/100000, episode 1 running")
+    assert "episode 1/100000, episode 2 running" in running[-1] and "ETA" in running[-1]
+
+
+# -- real processes ---------------------------------------------------------------------------
+def entry(cwd: Path, module: str, *args: str, **env: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", module, *args],
+        cwd=cwd,
+        env={**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", **env},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+@pytest.mark.parametrize(
+    ("module", "args", "words"),
+    [
+        ("experiments.run", ["sonar.rays=2.5"], ["sonar.rays=2.5 must be a whole number"]),
+        ("experiments.sweep", ["hydra.launcher.n_jobs=0"], ["hydra.launcher.n_jobs=0"]),
+        ("experiments.sweep", ["reference=foo"], ["reference='foo' must name an agent"]),
+    ],
+)
+def test_bad_input_leaves_no_folder_and_does_not_move_latest(tmp_path, module, args, words):
+    done = entry(tmp_path, module, *args)
+    assert done.returncode == 2
+    assert done.stderr.startswith("error: ") and done.stderr.count("\n") == 1
+    assert "Traceback" not in done.stderr + done.stdout
+    for word in words:
+        assert word in done.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_an_unwritable_results_root_exits_2_with_one_line(tmp_path):
+    (tmp_path / "a_file").write_text("")
+    done = entry(tmp_path, "experiments.run", "seeds=1", SUR_RESULTS=str(tmp_path / "a_file/x"))
+    assert done.returncode == 2 and done.stderr.count("\n") == 1
+    assert "cannot be written (Not a directory" in done.stderr
+
+
+def wait_for(predicate, timeout: float) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(0.2)
+    return False
+
+
+def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_path):
+    args = [*TINY, "obstacles=10,20", "hydra/launcher=basic"]
+    env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}
+    process = subprocess.Popen(
+        [sys.executable, "-m", "experiments.sweep", *args],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/job.json")), 120)
+        process.send_signal(signal.SIGINT)
+        out, err = process.communicate(timeout=60)
+    finally:
+        process.kill()
+    assert process.returncode == 130, err
+    assert "Traceback" not in err
+    line = err.strip().splitlines()[-1]
+    assert line.startswith("interrupted: ") and " of 4 jobs finished in " in line
+    assert not list(tmp_path.glob("results/**/failed.json"))
+    command = shlex.split(line.split("resume with: ", 1)[1])
+    assert command[:3] == ["python", "-m", "experiments.sweep"]
+    resumed = entry(tmp_path, "experiments.sweep", *command[3:])
+    assert resumed.returncode == 0, resumed.stderr
+    assert "4 jobs finished, 0 failed" in resumed.stdout
+
+
+def test_no_worker_outlives_a_killed_sweep_by_more_than_10_s(tmp_path):
+    args = ["seeds=3", "env.max_time_s=30", "obstacles=10,20,30", "hydra.launcher.n_jobs=2"]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "experiments.sweep", *args],
+        cwd=tmp_path,
+        env={**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"},
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,  # its own process group: the sweep and its workers
+    )
+    group = process.pid
+
+    def group_alive() -> bool:
+        try:
+            os.killpg(group, 0)
+        except ProcessLookupError:
+            return False
+        return True
+
+    try:
+        # Workers are running jobs once a job has logged into its folder.
+        assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/sweep.log")), 120)
+        process.kill()  # kill -9 of the main process only
+        process.wait()
+        assert wait_for(lambda: not group_alive(), 10.0)
+    finally:
+        if group_alive():
+            os.killpg(group, signal.SIGKILL)
