@@ -217,7 +217,7 @@ def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_p
     try:
         assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/job.json")), 120)
         process.send_signal(signal.SIGINT)
-        out, err = process.communicate(timeout=60)
+        _, err = process.communicate(timeout=60)
     finally:
         process.kill()
     assert process.returncode == 130, err

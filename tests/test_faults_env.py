@@ -118,7 +118,7 @@ def test_a_drawn_start_never_lies_in_an_explicit_obstacle():
 
 
 def test_start_equal_to_target_is_refused():
-    with pytest.raises(ConfigError, match="within arrival_tolerance_m=0.05"):
+    with pytest.raises(ConfigError, match=r"within arrival_tolerance_m=0\.05"):
         make(start=[1.0, 1.0], target=[1.0, 1.0])
 
 
@@ -158,7 +158,7 @@ def test_a_non_finite_action_raises_and_never_enters_the_world(action):
     env = make()
     env.reset(seed=0)
     before = env.state().copy()
-    with pytest.raises(ValueError, match="action of sur_0=.* must be finite"):
+    with pytest.raises(ValueError, match=r"action of sur_0=.* must be finite"):
         env.step({"sur_0": action})
     assert np.array_equal(env.state(), before)  # the world did not move
     obs, rewards, *_ = env.step({"sur_0": [1.0, 0.0]})
