@@ -349,6 +349,11 @@ def ring(cfg, rng, hull) -> WorldSpec:
     n = ROBOTS.check(cfg["robots"], "robots")
     radius = max(_number(cfg, "ring_radius_m", gt=0, le=MAX_TANK_M / 2, unit="m"), 0.1 * n)
     side = 2 * (radius + _number(cfg, "tank_margin_m", ge=hull, le=MAX_TANK_M / 2, unit="m"))
+    if side > MAX_TANK_M:
+        raise ConfigError(
+            f"robots={n}: the ring ({radius:g} m radius) needs a {side:g} m tank; "
+            f"at most {MAX_TANK_M:g} m (about {int(MAX_TANK_M / 0.2) - 6} robots)"
+        )
     bounds = (0.0, 0.0, side, side)
     c = side / 2
     phase = rng.uniform(0, 2 * math.pi)
