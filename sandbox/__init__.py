@@ -20,7 +20,9 @@ def env(**config: Any):
 
 
 def record(env, policy, path, **kwargs):
-    """Run one episode of ``env`` (made with ``render_mode="rgb_array"``) and save it as GIF/MP4."""
+    """Run one episode of ``env`` (made with ``render_mode="rgb_array"``) and save it as GIF/MP4;
+    ``policy(agent, obs)`` returns the action of ``agent`` (e.g. ``"sur_0"``) for its
+    observation ``obs``. See ``sandbox.record``."""
     from sandbox.record import record as _record
 
     return _record(env, policy, path, **kwargs)

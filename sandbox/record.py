@@ -1,5 +1,10 @@
 """Episode recording: run a PettingZoo parallel env and save its frames as a GIF or an MP4.
 
+``record(env, policy, path)`` calls ``policy(agent, obs)`` once per live agent and step, with
+the agent's name (``"sur_0"``) and its own observation, and sends what it returns as that
+agent's action: ``lambda agent, obs: controller.act(obs)`` records one of ``agents``'
+controllers, ``lambda agent, obs: env.action_space(agent).sample()`` random actions.
+
 GIFs need only imageio with pillow, both core dependencies. MP4s need ffmpeg through the
 optional ``imageio-ffmpeg`` (``pip install 'sur-sandbox[video]'``); the format is checked
 before an episode is run, so a long episode is never simulated for a file that cannot be
