@@ -24,8 +24,15 @@ def env_rates(config: dict) -> tuple[float, float]:
 
     env = fresh()
     action = np.array([0.5, 0.1], dtype=np.float32)
-    actions = {a: action for a in env.agents}
-    env_rate = rate(lambda: env.step(actions))
+    actions = {a: action for a in env.agents}  # a finished robot's action is ignored
+
+    def step():
+        if env.agents:
+            env.step(actions)
+        else:  # every robot has finished: the env takes no step after the end
+            env.reset(seed=0)
+
+    env_rate = rate(step)
     world = fresh().world
     n = len(world.bodies)
     surge = [0.5 * world.robot.max_surge_n] * n

@@ -20,6 +20,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 from omegaconf import OmegaConf
+from test_sweep import sweep as entry
 
 from experiments import callbacks, cli, job, progress, sweep
 from sandbox.params import ConfigError
@@ -158,15 +159,6 @@ def test_a_long_episode_still_logs_progress_every_few_seconds(caplog):
 
 
 # -- real processes ---------------------------------------------------------------------------
-def entry(cwd: Path, module: str, *args: str, **env: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", module, *args],
-        cwd=cwd,
-        env={**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", **env},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 @pytest.mark.parametrize(
@@ -178,7 +170,7 @@ def entry(cwd: Path, module: str, *args: str, **env: str) -> subprocess.Complete
     ],
 )
 def test_bad_input_leaves_no_folder_and_does_not_move_latest(tmp_path, module, args, words):
-    done = entry(tmp_path, module, *args)
+    done = entry(tmp_path, *args, module=module)
     assert done.returncode == 2
     assert done.stderr.startswith("error: ") and done.stderr.count("\n") == 1
     assert "Traceback" not in done.stderr + done.stdout
@@ -189,7 +181,7 @@ def test_bad_input_leaves_no_folder_and_does_not_move_latest(tmp_path, module, a
 
 def test_an_unwritable_results_root_exits_2_with_one_line(tmp_path):
     (tmp_path / "a_file").write_text("")
-    done = entry(tmp_path, "experiments.run", "seeds=1", SUR_RESULTS=str(tmp_path / "a_file/x"))
+    done = entry(tmp_path, "seeds=1", module="experiments.run", SUR_RESULTS=f"{tmp_path}/a_file/x")
     assert done.returncode == 2 and done.stderr.count("\n") == 1
     assert "cannot be written (Not a directory" in done.stderr
 
@@ -227,7 +219,7 @@ def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_p
     assert not list(tmp_path.glob("results/**/failed.json"))
     command = shlex.split(line.split("resume with: ", 1)[1])
     assert command[:3] == ["python", "-m", "experiments.sweep"]
-    resumed = entry(tmp_path, "experiments.sweep", *command[3:])
+    resumed = entry(tmp_path, *command[3:])
     assert resumed.returncode == 0, resumed.stderr
     assert "4 jobs finished, 0 failed" in resumed.stdout
 
