@@ -11,6 +11,7 @@ import json
 import logging
 import os
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -93,6 +94,21 @@ def test_an_unwritable_results_root_is_one_line(tmp_path, monkeypatch, root):
     message = preflight_error("seeds=1")
     assert "cannot be written" in message and "SUR_RESULTS" in message
     assert not (tmp_path / "a_file").is_dir()
+
+
+@pytest.mark.skipif(
+    os.geteuid() != 0 or shutil.which("chattr") is None, reason="chattr +i needs root"
+)
+def test_an_immutable_results_root_is_one_line(tmp_path, monkeypatch):
+    frozen = tmp_path / "frozen"
+    frozen.mkdir()
+    if subprocess.run(["chattr", "+i", str(frozen)], capture_output=True).returncode:
+        pytest.skip("the file system does not take chattr +i")
+    try:
+        monkeypatch.setenv("SUR_RESULTS", str(frozen))
+        assert "cannot be written (Operation not permitted" in preflight_error("seeds=1")
+    finally:
+        subprocess.run(["chattr", "-i", str(frozen)], check=True)
 
 
 def test_resuming_with_other_overrides_is_refused_naming_the_keys(tmp_path):
