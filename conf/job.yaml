@@ -16,6 +16,10 @@ env:
 
 seeds: 30                        # episodes of the condition (count)
 seed_offset: 0                   # episode k uses seed seed_offset + k
+chunk: null                      # seeds per job: null runs a condition's seeds in one job; a count
+                                 # splits them into jobs of that many (the sweep adds part=0,1,..),
+                                 # so that workers share the load evenly; the rows are the same
+part: 0                          # which chunk of the seeds this job runs (set by the sweep)
 
 # Overrides of the scenario's own values; null keeps the scenario's.
 obstacles: null                  # static obstacles: a count drawn at random, or a list of shapes

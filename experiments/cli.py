@@ -184,15 +184,14 @@ def preflight(
     which raises ``ConfigError`` for bad input; then check the launcher, the results folder and,
     for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds Hydra flags
     or another sweeper than the basic one is configured."""
-    from hydra import compose, initialize_config_module
+    from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
     if overrides is None:
         return None
     parsed = OverridesParser.create().parse_overrides(overrides)
     with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
-        fixed = [o.input_line for o in parsed if not o.is_sweep_override()]
-        master = compose(config_name, overrides=fixed, return_hydra_config=True)
+        master = _master(config_name, parsed)
         multirun = master.hydra.mode == RunMode.MULTIRUN
         if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
             return None
@@ -209,6 +208,23 @@ def preflight(
     if multirun:
         _check_resume(folder, parsed)
     return Plan(checked, folder, multirun)
+
+
+def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
+    """The config of ``config_name`` with the overrides that are not sweeps, Hydra's node
+    included: what every job of the sweep shares."""
+    from hydra import initialize_config_module
+
+    parsed = OverridesParser.create().parse_overrides(list(overrides))
+    with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
+        return _master(config_name, parsed)
+
+
+def _master(config_name: str, parsed: list[Override]) -> DictConfig:
+    from hydra import compose
+
+    fixed = [o.input_line for o in parsed if not o.is_sweep_override()]
+    return compose(config_name, overrides=fixed, return_hydra_config=True)
 
 
 def _checked(config_name: str, job: list[str], check, multirun: bool) -> DictConfig:

@@ -2,9 +2,10 @@
 
 A job takes its composed config (``conf/job.yaml``: env, robot, sonar, scenario, agent and the
 top-level overrides), builds the environment and one controller per robot, and runs
-``seeds`` episodes with seeds ``seed_offset + k``. Each robot-episode is one row: the condition
-keys as measured in the world (``CONDITION``), then ``agent`` (its label), ``seed``, ``robot``
-and the metric columns of ``experiments.metrics``.
+``seeds`` episodes with seeds ``seed_offset + k`` (with ``chunk``, a job runs only its
+``part`` of them: the rows are the same, gathered from more jobs). Each robot-episode is one
+row: the condition keys as measured in the world (``CONDITION``), then ``agent`` (its label),
+``seed``, ``robot`` and the metric columns of ``experiments.metrics``.
 
 The scenario reaches the environment as Hydra composed it (``conf/scenario/<name>.yaml`` with
 any ``scenario.<key>=`` override) under its name from ``hydra.runtime.choices.scenario``; the
@@ -25,6 +26,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import math
 import os
 import time
 import traceback
@@ -41,7 +43,7 @@ from experiments import progress
 from experiments.episode import Episode, run_episode, save_episodes
 from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule
 from sandbox.scenarios import OVERRIDES
 
 log = logging.getLogger(__name__)
@@ -58,6 +60,8 @@ SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots"}
 NOT_CONDITIONS = {
     "seeds",
     "seed_offset",
+    "chunk",
+    "part",
     "experiment",
     "condition",
     "name",
@@ -122,12 +126,30 @@ def make_controllers(cfg: DictConfig, robots: int) -> list:
 
 
 def _seeds(cfg: DictConfig) -> range:
-    """The episode seeds, after checking ``seeds`` and ``seed_offset`` are whole numbers."""
-    for key, low in (("seeds", 1), ("seed_offset", 0)):
-        value = cfg[key]
-        if isinstance(value, bool) or not isinstance(value, int) or value < low:
-            raise ConfigError(f"{key}={value!r} must be a whole number >= {low}")
-    return range(cfg.seed_offset, cfg.seed_offset + cfg.seeds)
+    """The episode seeds of this job: ``seeds`` from ``seed_offset`` on, or, with ``chunk``,
+    the ``part``-th run of ``chunk`` of them; each key checked first."""
+    seeds = Rule(int, ge=1).check(cfg.seeds, "seeds")
+    offset = Rule(int, ge=0).check(cfg.seed_offset, "seed_offset")
+    if cfg.get("chunk") is None:
+        return range(offset, offset + seeds)
+    chunk = Rule(int, ge=1).check(cfg.chunk, "chunk")
+    part = Rule(int, ge=0).check(cfg.get("part", 0), "part")
+    parts = math.ceil(seeds / chunk)
+    if part >= parts:
+        raise ConfigError(
+            f"part={part} is past the last of the {parts} chunks of seeds={seeds} by "
+            f"chunk={chunk} (a swept seeds= needs chunk=null)"
+        )
+    start = offset + part * chunk
+    return range(start, min(start + chunk, offset + seeds))
+
+
+def parts(cfg: DictConfig) -> int:
+    """How many jobs ``chunk`` splits each condition's seeds into (1 without it)."""
+    if cfg.get("chunk") is None:
+        return 1
+    seeds = Rule(int, ge=1).check(cfg.seeds, "seeds")
+    return math.ceil(seeds / Rule(int, ge=1).check(cfg.chunk, "chunk"))
 
 
 def check(cfg: DictConfig, scenario: str) -> None:
@@ -247,7 +269,7 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
     folder.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     try:
-        with progress.Heartbeat(name, cfg.seeds) as beat:
+        with progress.Heartbeat(name, len(_seeds(cfg))) as beat:
             frame, episodes = run_episodes(cfg, scenario, on_episode=beat.episode)
         keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))

@@ -117,10 +117,21 @@ def check_reference(plan: cli.Plan, argv: list[str]) -> None:
         print(f"warning: {message}; without it there is no comparison table", file=sys.stderr)
 
 
+def chunked(config_name: str, argv: list[str]) -> list[str]:
+    """``argv`` with the sweep ``part=0,1,..`` added when ``chunk=`` splits each condition's
+    seeds into several jobs (and ``part`` is not given already, as in a resume command)."""
+    overrides = cli.overrides_of(argv)
+    if overrides is None or any(arg.split("=", 1)[0] == "part" for arg in overrides):
+        return argv
+    count = job.parts(cli.master_config(config_name, overrides))
+    return [*argv, f"part={','.join(map(str, range(count)))}"] if count > 1 else argv
+
+
 def launch(config_name: str, argv: list[str]) -> int:
     """Check every job of the sweep ``config_name`` with the command line ``argv``, run the
     multirun into the folder the checks fixed, and return the exit status: 1 if some job
     failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
+    argv = chunked(config_name, argv)
     plan = cli.preflight(config_name, argv, check)
     if plan is not None:
         check_reference(plan, argv)

@@ -15,11 +15,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from omegaconf import OmegaConf
 
 from experiments import job, progress, tables
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
+from sandbox.params import ConfigError
 
 TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
 JOBS = ("agent=basic,env.max_time_s=20,seeds=2", "agent=fuzzy,env.max_time_s=20,seeds=2")
@@ -156,6 +158,8 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         "joblib1": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=1"],
         "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
         "submitit": ["hydra/launcher=submitit_local"],
+        "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
+        "chunks_joblib2": ["chunk=1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
     }
     outputs = {}
     for name, launcher in launchers.items():
@@ -165,6 +169,16 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         outputs[name] = (tmp_path / name / "episodes.csv").read_bytes()
     assert len(set(outputs.values())) == 1
     assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
+
+
+@pytest.mark.parametrize(("seeds", "chunk"), [(30, 10), (30, 7), (5, 1), (3, 5)])
+def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
+    cfg = OmegaConf.create({"seeds": seeds, "seed_offset": 4, "chunk": chunk, "part": 0})
+    runs = [job._seeds(OmegaConf.merge(cfg, {"part": k})) for k in range(job.parts(cfg))]
+    assert [s for run in runs for s in run] == list(range(4, 4 + seeds))
+    assert max(len(run) for run in runs) - min(len(run) for run in runs) <= chunk - 1
+    with pytest.raises(ConfigError, match="is past the last"):
+        job._seeds(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
 
 
 def test_agent_and_other_overrides_keep_conditions_apart():
