@@ -125,31 +125,30 @@ def make_controllers(cfg: DictConfig, robots: int) -> list:
     return [agents.instantiate(agent) for _ in range(robots)]
 
 
-def _seeds(cfg: DictConfig) -> range:
-    """The episode seeds of this job: ``seeds`` from ``seed_offset`` on, or, with ``chunk``,
-    the ``part``-th run of ``chunk`` of them; each key checked first."""
-    seeds = Rule(int, ge=1).check(cfg.seeds, "seeds")
-    offset = Rule(int, ge=0).check(cfg.seed_offset, "seed_offset")
-    if cfg.get("chunk") is None:
-        return range(offset, offset + seeds)
-    chunk = Rule(int, ge=1).check(cfg.chunk, "chunk")
-    part = Rule(int, ge=0).check(cfg.get("part", 0), "part")
-    parts = math.ceil(seeds / chunk)
-    if part >= parts:
-        raise ConfigError(
-            f"part={part} is past the last of the {parts} chunks of seeds={seeds} by "
-            f"chunk={chunk} (a swept seeds= needs chunk=null)"
-        )
-    start = offset + part * chunk
-    return range(start, min(start + chunk, offset + seeds))
+COUNT, INDEX = Rule(int, ge=1), Rule(int, ge=0)
+"""``seeds`` and ``chunk``; ``seed_offset`` and ``part``."""
 
 
 def parts(cfg: DictConfig) -> int:
     """How many jobs ``chunk`` splits each condition's seeds into (1 without it)."""
-    if cfg.get("chunk") is None:
-        return 1
-    seeds = Rule(int, ge=1).check(cfg.seeds, "seeds")
-    return math.ceil(seeds / Rule(int, ge=1).check(cfg.chunk, "chunk"))
+    seeds = COUNT.check(cfg.seeds, "seeds")
+    chunk = cfg.get("chunk")
+    return 1 if chunk is None else math.ceil(seeds / COUNT.check(chunk, "chunk"))
+
+
+def _seeds(cfg: DictConfig) -> range:
+    """The episode seeds of this job: ``seeds`` from ``seed_offset`` on, or, with ``chunk``,
+    the ``part``-th run of ``chunk`` of them; each key checked first."""
+    count = parts(cfg)
+    seeds, offset = cfg.seeds, INDEX.check(cfg.seed_offset, "seed_offset")
+    part, chunk = INDEX.check(cfg.get("part", 0), "part"), cfg.get("chunk") or seeds
+    if part >= count:
+        raise ConfigError(
+            f"part={part} is past the last of the {count} chunks of seeds={seeds} by "
+            f"chunk={cfg.get('chunk')} (a swept seeds= needs chunk=null)"
+        )
+    start = offset + part * chunk
+    return range(start, min(start + chunk, offset + seeds))
 
 
 def check(cfg: DictConfig, scenario: str) -> None:
