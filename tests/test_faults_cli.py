@@ -156,7 +156,7 @@ def test_a_ctrl_c_inside_a_compiled_kernel_is_not_a_job_failure(tmp_path, monkey
             ) from error
 
     monkeypatch.setattr(job, "run_episodes", interrupted_kernel)
-    cfg = OmegaConf.create({"seeds": 2, "agent": {"label": "fuzzy"}})
+    cfg = OmegaConf.create({"seeds": 2, "seed_offset": 0, "agent": {"label": "fuzzy"}})
     with pytest.raises(KeyboardInterrupt):
         job.run_job(cfg, tmp_path, "random", "a_job")
     assert not (tmp_path / job.FAILED).exists()
