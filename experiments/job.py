@@ -2,9 +2,10 @@
 
 A job takes its composed config (``conf/job.yaml``: env, robot, sonar, scenario, agent and the
 top-level overrides), builds the environment and one controller per robot, and runs
-``seeds`` episodes with seeds ``seed_offset + k``. Each robot-episode is one row: the condition
-keys as measured in the world (``CONDITION``), then ``agent`` (its label), ``seed``, ``robot``
-and the metric columns of ``experiments.metrics``.
+``seeds`` episodes with seeds ``seed_offset + k`` (with ``chunk``, a job runs only its
+``part`` of them: the rows are the same, gathered from more jobs). Each robot-episode is one
+row: the condition keys as measured in the world (``CONDITION``), then ``agent`` (its label),
+``seed``, ``robot`` and the metric columns of ``experiments.metrics``.
 
 The scenario reaches the environment as Hydra composed it (``conf/scenario/<name>.yaml`` with
 any ``scenario.<key>=`` override) under its name from ``hydra.runtime.choices.scenario``; the
@@ -25,6 +26,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import math
 import os
 import time
 import traceback
@@ -37,10 +39,11 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
+from experiments import progress
 from experiments.episode import Episode, run_episode, save_episodes
 from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule
 from sandbox.scenarios import OVERRIDES
 
 log = logging.getLogger(__name__)
@@ -58,6 +61,8 @@ SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots", "reading"
 NOT_CONDITIONS = {
     "seeds",
     "seed_offset",
+    "chunk",
+    "part",
     "experiment",
     "condition",
     "name",
@@ -79,6 +84,13 @@ def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
         elif key not in SHOWN | NOT_CONDITIONS and not key.startswith("hydra"):
             variant.append(override.lstrip("+~"))
     return ",".join(sorted(agent)), ",".join(sorted(variant))
+
+
+def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
+    """The agent's label in the tables: its config's ``label`` and, in brackets, the job's own
+    ``agent.*`` overrides (``fuzzy[table=printed]``)."""
+    own = split_overrides(overrides)[0]
+    return f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
 
 
 FLOAT_FORMAT = "%.9g"
@@ -114,13 +126,30 @@ def make_controllers(cfg: DictConfig, robots: int) -> list:
     return [agents.instantiate(agent) for _ in range(robots)]
 
 
+COUNT, INDEX = Rule(int, ge=1), Rule(int, ge=0)
+"""``seeds`` and ``chunk``; ``seed_offset`` and ``part``."""
+
+
+def parts(cfg: DictConfig) -> int:
+    """How many jobs ``chunk`` splits each condition's seeds into (1 without it)."""
+    seeds = COUNT.check(cfg.seeds, "seeds")
+    chunk = cfg.get("chunk")
+    return 1 if chunk is None else math.ceil(seeds / COUNT.check(chunk, "chunk"))
+
+
 def _seeds(cfg: DictConfig) -> range:
-    """The episode seeds, after checking ``seeds`` and ``seed_offset`` are whole numbers."""
-    for key, low in (("seeds", 1), ("seed_offset", 0)):
-        value = cfg[key]
-        if isinstance(value, bool) or not isinstance(value, int) or value < low:
-            raise ConfigError(f"{key}={value!r} must be a whole number >= {low}")
-    return range(cfg.seed_offset, cfg.seed_offset + cfg.seeds)
+    """The episode seeds of this job: ``seeds`` from ``seed_offset`` on, or, with ``chunk``,
+    the ``part``-th run of ``chunk`` of them; each key checked first."""
+    count = parts(cfg)
+    seeds, offset = cfg.seeds, INDEX.check(cfg.seed_offset, "seed_offset")
+    part, chunk = INDEX.check(cfg.get("part", 0), "part"), cfg.get("chunk") or seeds
+    if part >= count:
+        raise ConfigError(
+            f"part={part} is past the last of the {count} chunks of seeds={seeds} by "
+            f"chunk={cfg.get('chunk')} (a swept seeds= needs chunk=null)"
+        )
+    start = offset + part * chunk
+    return range(start, min(start + chunk, offset + seeds))
 
 
 def check(cfg: DictConfig, scenario: str) -> None:
@@ -241,16 +270,9 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         return JobResult(name, "skipped", 0, 0.0)
     folder.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    every = max(1, cfg.seeds // 5) if isinstance(cfg.seeds, int) else 1
-
-    def progress(done: int, total: int) -> None:
-        if done % every == 0 or done == total:
-            rate = done / (time.perf_counter() - start)
-            eta = (total - done) / rate
-            log.info("%s: episode %d/%d, %.1f ep/s, ETA %.0f s", name, done, total, rate, eta)
-
     try:
-        frame, episodes = run_episodes(cfg, scenario, on_episode=progress)
+        with progress.Heartbeat(name, len(_seeds(cfg))) as beat:
+            frame, episodes = run_episodes(cfg, scenario, on_episode=beat.episode)
         keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))
         write_csv(frame, folder / EPISODES)
@@ -260,6 +282,8 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         (folder / FAILED).unlink(missing_ok=True)
         return JobResult(name, "done", len(episodes), seconds)
     except Exception as error:  # a job must not raise, or Hydra drops the aggregate
+        if interrupted(error):  # Ctrl-C inside a compiled kernel: not the job's failure
+            raise KeyboardInterrupt from error
         message = f"{type(error).__name__}: {(str(error).strip().splitlines() or [''])[0]}"
         log.error("%s: failed: %s", name, message)
         for stale in (DONE, EPISODES, TRAJECTORIES):
@@ -267,3 +291,15 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
         record = {"job": name, "error": message, "traceback": traceback.format_exc()}
         write_json(record, folder / FAILED)
         return JobResult(name, "failed", 0, time.perf_counter() - start)
+
+
+def interrupted(error: BaseException) -> bool:
+    """Whether ``error`` came from a Ctrl-C: numba reports a KeyboardInterrupt raised inside a
+    compiled function as a ``SystemError`` caused by it."""
+    seen = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return False
