@@ -13,6 +13,7 @@ from pettingzoo import ParallelEnv
 from sandbox import contract, scenarios
 from sandbox.observe import observe
 from sandbox.params import ConfigError, load_yaml, robot_from, sonar_from
+from sandbox.scene import Scene, snapshot
 from sandbox.world import World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -48,12 +49,20 @@ class SURParallelEnv(ParallelEnv):
     | 8   | yaw rate r (CCW positive)                     | rad/s | -10   | 10         |
 
     A sonar reading equal to the max range (0.8 m by default) means no echo. Velocities are
-    clipped to the bounds. Ground truth (pose, clearance, contacts) is in ``infos``, never in
-    the observation. Later additions will go after index 8.
+    clipped to the bounds. Ground truth (pose, clearance, contacts, ``reached``, ``success``)
+    is in ``infos``, never in the observation. Later additions will go after index 8.
+
+    With ``normalize_obs=True`` each index is divided by its physical bound ``obs_scale``:
+    sonar ranges by the sonar's max range, alpha by pi, the target distance by the tank's
+    diagonal, u and v by the robot's top speed, r by its top yaw rate; values are then clipped
+    to [-1, 1] (a robot pushed faster than its top speed reads 1).
 
     ## Rewards
     Per step: ``progress_per_m`` times the approach to the target, ``contact`` per contact that
-    began, ``arrival`` once on arrival, ``time_per_s`` times the step length.
+    began, ``arrival`` once on arrival, ``time_per_s`` times the step length,
+    ``in_contact_per_s`` times the step length while the robot touches anything (its clearance
+    is under ``collision_slop_m``), and ``clearance_per_s`` times the step length times
+    ``1 - clearance / clearance_margin_m`` while the clearance is inside that margin.
 
     ## Starting State
     Drawn by the scenario from the seed: obstacle layout, start and target (where random), small
@@ -139,6 +148,7 @@ class SURParallelEnv(ParallelEnv):
             )
         self.tolerance_m = float(settings["arrival_tolerance_m"])
         self.terminate_on_collision = bool(settings["terminate_on_collision"])
+        self.normalize_obs = bool(settings["normalize_obs"])
         self.weights = dict(settings["reward"])
         self.robot = robot_from(robot)
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
@@ -168,13 +178,22 @@ class SURParallelEnv(ParallelEnv):
     def _observation_space(self) -> gymnasium.spaces.Box:
         xmin, ymin, xmax, ymax = self.world.spec.bounds
         rng_max = self.sonar_params.max_range_m
+        diagonal = math.hypot(xmax - xmin, ymax - ymin)
         s, w = SPEED_BOUND_M_S, YAW_RATE_BOUND_RAD_S
-        low = np.array([0, 0, 0, 0, -math.pi, 0, -s, -s, -w], np.float32)
-        high = np.array(
-            [rng_max] * 4 + [math.pi, math.hypot(xmax - xmin, ymax - ymin), s, s, w], np.float32
-        )
-        self._obs_low, self._obs_high = low, high
-        return gymnasium.spaces.Box(low, high, dtype=np.float32)
+        low = np.array([0, 0, 0, 0, -math.pi, 0, -s, -s, -w], np.float64)
+        high = np.array([rng_max] * 4 + [math.pi, diagonal, s, s, w], np.float64)
+        top_speed, top_rate = self.robot.top_speed_m_s, self.robot.top_yaw_rate_rad_s
+        scale = np.array([rng_max] * 4 + [math.pi, diagonal, top_speed, top_speed, top_rate])
+        self.obs_scale = scale.astype(np.float32)  # the physical bound of each index
+        if self.normalize_obs:  # clip at the bounds in physical units, then divide
+            low, high = np.maximum(low, -scale), np.minimum(high, scale)
+            self._space_low = (low / scale).astype(np.float32)
+            self._space_high = (high / scale).astype(np.float32)
+            self._obs_inverse_scale = (1.0 / scale).astype(np.float32)
+        else:
+            self._space_low, self._space_high = low.astype(np.float32), high.astype(np.float32)
+        self._obs_low, self._obs_high = low.astype(np.float32), high.astype(np.float32)
+        return gymnasium.spaces.Box(self._space_low, self._space_high, dtype=np.float32)
 
     def _state_space(self) -> gymnasium.spaces.Box:
         """Every robot's (x, y, psi, vx, vy, r, target x, target y), then every mover's
@@ -240,6 +259,9 @@ class SURParallelEnv(ParallelEnv):
         distance = obs[:, contract.DISTANCE].tolist()
         w = self.weights
         per_step = w["time_per_s"] * self.period_s
+        touching = (world.clearance < self._slop_m).tolist()
+        shaping = w["clearance_per_s"] * self.period_s
+        margin = w["clearance_margin_m"]
         timed_out = world.time_s >= self.max_time_s - 1e-9
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
         for agent in self.agents:
@@ -249,6 +271,9 @@ class SURParallelEnv(ParallelEnv):
             touched = new_contacts[i] if new_contacts else 0
             reward = w["progress_per_m"] * (self._distance[i] - distance[i]) + per_step
             reward += w["contact"] * touched + w["arrival"] * arrived
+            reward += w["in_contact_per_s"] * self.period_s * touching[i]
+            if shaping:
+                reward += shaping * max(0.0, 1.0 - float(world.clearance[i]) / margin)
             observations[agent] = obs[i]
             rewards[agent] = reward
             terminations[agent] = arrived or (self.terminate_on_collision and touched > 0)
@@ -275,9 +300,13 @@ class SURParallelEnv(ParallelEnv):
     def _observe(self) -> np.ndarray:
         world = self.world
         out = np.empty((len(self.possible_agents), contract.OBS_SIZE), np.float32)
-        return observe(
+        observe(
             world.robot_states, self._targets, world.readings, self._obs_low, self._obs_high, out
         )
+        if self.normalize_obs:
+            out *= self._obs_inverse_scale
+            np.clip(out, self._space_low, self._space_high, out=out)
+        return out
 
     def _info(self, i: int) -> dict[str, Any]:
         x, y, psi = self.world.poses[i].tolist()
@@ -288,8 +317,15 @@ class SURParallelEnv(ParallelEnv):
             "clearance_m": float(self.world.clearance[i]),
             "contacts": self._contact_counts[i],
             "reached": self._reached[i],
+            "success": self._reached[i] and self._contact_counts[i] == 0,
             "time_s": self.world.time_s,
         }
+
+    def scene(self) -> Scene:
+        """A read-only snapshot of every robot and moving obstacle (``sandbox.scene.Scene``):
+        the privileged view, beyond any robot's own sensors."""
+        active = [a in self.agents for a in self.possible_agents]
+        return snapshot(self.world, self._targets, active)
 
     def state(self) -> np.ndarray:
         """The global state, float32, laid out as ``state_space`` says."""
