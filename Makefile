@@ -1,6 +1,6 @@
 # Two entry points on a fresh machine with Python 3.11 and pip:
 #   make sweep   creates .venv, installs the project, runs the default study
-#   make test    creates .venv, installs the dev extras, runs the whole test suite
+#   make test    creates .venv, installs the dev, rl and orca extras, runs the whole test suite
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
@@ -20,7 +20,7 @@ $(STAMP): pyproject.toml | $(PY)
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -e ".[dev,rl,orca]"  # rl: torch pinned (see pyproject.toml)
 	touch $@ $(STAMP)
 
 install: $(STAMP)

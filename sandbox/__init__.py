@@ -19,6 +19,14 @@ def env(**config: Any):
     return conversions.parallel_to_aec(parallel_env(**config))
 
 
+def vec_env(n_envs: int, n_procs: int = 1, **config: Any):
+    """``n_envs`` copies of ``parallel_env(**config)`` as one Stable-Baselines3 ``VecEnv`` with
+    one slot per robot (``sandbox.vector``; needs the ``rl`` extra)."""
+    from sandbox.vector import SURVecEnv
+
+    return SURVecEnv(n_envs, n_procs, **config)
+
+
 def record(env, policy, path, **kwargs):
     """Run one episode of ``env`` (made with ``render_mode="rgb_array"``) and save it as GIF/MP4."""
     from sandbox.record import record as _record
@@ -26,4 +34,4 @@ def record(env, policy, path, **kwargs):
     return _record(env, policy, path, **kwargs)
 
 
-__all__ = ["SURParallelEnv", "env", "parallel_env", "record"]
+__all__ = ["SURParallelEnv", "env", "parallel_env", "record", "vec_env"]
