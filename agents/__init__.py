@@ -42,6 +42,8 @@ def instantiate(cfg: dict[str, Any]) -> Any:
         controller = hydra_instantiate(kwargs, _convert_="all")
     except InstantiationException as err:
         cause = err.__cause__ or err
+        if isinstance(cause, ConfigError):  # the controller's own one-line error
+            raise ConfigError(str(cause)) from None
         lines = [line for line in str(cause).strip().splitlines() if line.strip()]
         raise ConfigError(f"agent._target_={target}: {lines[-1] if lines else cause!r}") from None
     for method in ("reset", "act"):

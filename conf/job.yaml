@@ -7,12 +7,14 @@ defaults:
   - robot: sur                   # the SUR's hydrodynamics and jets (conf/robot)
   - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
   - scenario: random             # front | side | random | multi (conf/scenario)
-  - agent: fuzzy                 # fuzzy | basic | apf | random | external (conf/agent)
+  - agent: fuzzy                 # fuzzy | basic | apf | random | learned | orca | external
   - _self_
 
 env:
   max_time_s: null               # episode time limit (s); null = the scenario's own if it has one,
                                  # else conf/env/default.yaml's
+
+checkpoint: null                 # agent=learned: a run folder of experiments.train
 
 seeds: 30                        # episodes of the condition (count)
 seed_offset: 0                   # episode k uses seed seed_offset + k

@@ -63,8 +63,10 @@ NOT_CONDITIONS = {
     "reference",
     "correction",
     "render",
+    "checkpoint",
 }
-"""Overrides that say how to run or report a study, not which condition it is."""
+"""Overrides that say how to run or report a study, not which condition it is (the learned
+agent's ``checkpoint`` is the agent's, not the condition's)."""
 
 
 def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
@@ -87,19 +89,24 @@ EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.
 """A job folder's files."""
 
 
-def make_env(cfg: DictConfig, scenario: str, render_mode: str | None = None):
-    """The condition's environment: the composed scenario under its name ``scenario`` with the
-    top-level overrides, robot, sonar and episode settings; a null value keeps the default."""
+def env_kwargs(cfg: DictConfig, scenario: str) -> dict[str, Any]:
+    """``sandbox.parallel_env``'s keyword arguments for the condition: the composed scenario
+    under its name ``scenario`` with the top-level overrides, robot, sonar and episode
+    settings; a null value keeps the default."""
     plain = OmegaConf.to_container(cfg, resolve=True)
     episode = {key: value for key, value in plain["env"].items() if value is not None}
-    return sandbox.parallel_env(
-        scenario={**plain["scenario"], "name": scenario},
+    return {
+        "scenario": {**plain["scenario"], "name": scenario},
         **{key: plain[key] for key in OVERRIDES},
-        robot=plain["robot"],
-        sonar=plain["sonar"],
-        render_mode=render_mode,
+        "robot": plain["robot"],
+        "sonar": plain["sonar"],
         **episode,
-    )
+    }
+
+
+def make_env(cfg: DictConfig, scenario: str, render_mode: str | None = None):
+    """The condition's environment (``env_kwargs``)."""
+    return sandbox.parallel_env(**env_kwargs(cfg, scenario), render_mode=render_mode)
 
 
 def make_controllers(cfg: DictConfig, robots: int) -> list:

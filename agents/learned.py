@@ -1,0 +1,134 @@
+"""A policy trained by ``python -m experiments.train``, driving one robot through the protocol.
+
+The checkpoint is a training run's folder: ``policy.zip`` (Stable-Baselines3 PPO),
+``vecnormalize.pkl`` (the running observation statistics) and ``checkpoint.json`` (the
+observation size and the physical scales the env divided by, with ``normalize_obs``). The
+controller sees the env's plain observation, as every controller does, and repeats the
+training pipeline on it: divide by the scales and clip to [-1, 1], standardise with the
+statistics, then take the policy's mean action (deterministic). A checkpoint is refused, with
+a one-line error, when it is missing or when its observation size or scales do not fit the
+condition's robot and sonar (a policy trained on a 0.8 m sonar has never seen a 1.2 m reading).
+The tank diagonal that scaled the target distance is the training arena's, kept as trained.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import pickle
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from agents.base import Controller
+from sandbox import contract
+from sandbox.params import ConfigError, robot_from, sonar_from
+
+FILES = ("policy.zip", "vecnormalize.pkl", "checkpoint.json")
+
+
+@functools.lru_cache(maxsize=8)
+def load(folder: str) -> tuple[Any, Any, dict[str, Any]]:
+    """The policy, the normalisation and the metadata of a checkpoint folder (cached: every
+    robot's controller shares one)."""
+    path = Path(folder)
+    if not path.is_dir():
+        raise ConfigError(
+            f"checkpoint={folder!r} is not a folder; give a run of python -m experiments.train, "
+            "e.g. checkpoint=results/train/latest"
+        )
+    missing = [name for name in FILES if not (path / name).is_file()]
+    if missing:
+        raise ConfigError(f"checkpoint={folder!r} has no {', '.join(missing)}: not a training run")
+    try:
+        import torch
+        from stable_baselines3 import PPO
+    except ImportError as error:
+        raise ConfigError(
+            f"agent=learned needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
+        ) from None
+    torch.set_num_threads(1)
+    meta = json.loads((path / "checkpoint.json").read_text())
+    model = PPO.load(path / "policy.zip", device="cpu")
+    with open(path / "vecnormalize.pkl", "rb") as f:
+        normalization = pickle.load(f)
+    return model.policy, normalization, meta
+
+
+class LearnedController(Controller):
+    """Acts with a trained policy (see the module docstring)."""
+
+    def __init__(
+        self,
+        checkpoint: str | None,
+        robot: str | dict = "sur",
+        sonar: str | dict = "us1000",
+    ):
+        if not checkpoint:
+            raise ConfigError(
+                "agent=learned needs checkpoint=<folder of python -m experiments.train>, "
+                "e.g. checkpoint=results/train/latest"
+            )
+        self.checkpoint = str(checkpoint)
+        self.policy, self.normalization, meta = load(self.checkpoint)
+        self._check(meta, robot_from(robot), sonar_from(sonar))
+        scale = np.asarray(meta["obs_scale"], dtype=np.float32)
+        self.scale = scale if meta["normalize_obs"] else None
+
+    def _check(self, meta: dict[str, Any], robot, sonar) -> None:
+        """One-line errors for a checkpoint that does not fit this observation."""
+        where = f"checkpoint={self.checkpoint!r}"
+        sizes = {
+            "checkpoint.json": int(meta["obs_size"]),
+            "policy": int(np.prod(self.policy.observation_space.shape)),
+            "vecnormalize.pkl": int(np.prod(self.normalization.obs_rms.mean.shape)),
+        }
+        for part, size in sizes.items():
+            if size != contract.OBS_SIZE:
+                raise ConfigError(
+                    f"{where}: its {part} takes observations of size {size}, the env gives "
+                    f"{contract.OBS_SIZE}"
+                )
+        if not meta["normalize_obs"]:
+            return
+        scale = meta["obs_scale"]
+        expected = {
+            "sonar range (m)": (contract.L1, sonar.max_range_m),
+            "top speed (m/s)": (contract.U, robot.top_speed_m_s),
+            "top yaw rate (rad/s)": (contract.R, robot.top_yaw_rate_rad_s),
+        }
+        for name, (index, value) in expected.items():
+            if not math.isclose(scale[index], value, rel_tol=1e-5):
+                raise ConfigError(
+                    f"{where}: trained with a {name} of {scale[index]:.6g}, this condition has "
+                    f"{value:.6g}: its normalisation does not fit"
+                )
+
+    def act(self, observation: np.ndarray) -> np.ndarray:
+        """The policy's action for one robot's observation."""
+        return self.act_many([self], np.asarray(observation)[None, :])[0]
+
+    @classmethod
+    def act_many(
+        cls, controllers: Sequence[LearnedController], observations: np.ndarray
+    ) -> np.ndarray:
+        """Actions (n, 2): one policy call per checkpoint among ``controllers``."""
+        actions = np.zeros((len(controllers), contract.ACT_SIZE), dtype=np.float32)
+        groups: dict[str, list[int]] = {}
+        for i, c in enumerate(controllers):
+            groups.setdefault(c.checkpoint, []).append(i)
+        for idx in groups.values():
+            actions[idx] = controllers[idx[0]].decide(observations[idx])
+        return actions
+
+    def decide(self, observations: np.ndarray) -> np.ndarray:
+        """Actions (n, 2) of this controller's policy for observations (n, 9 or more)."""
+        obs = np.asarray(observations, dtype=np.float32)[:, : contract.OBS_SIZE]
+        if self.scale is not None:
+            obs = np.clip(obs / self.scale, -1.0, 1.0)
+        obs = self.normalization.normalize_obs(obs).astype(np.float32)
+        actions, _ = self.policy.predict(obs, deterministic=True)
+        return np.clip(actions, -1.0, 1.0).astype(np.float32)

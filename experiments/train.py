@@ -1,0 +1,215 @@
+"""``python -m experiments.train scenario=multi robots=4 steps=2000000``: parameter-shared PPO.
+
+One Stable-Baselines3 PPO policy drives every robot: ``sandbox.vec_env`` lays ``n_envs`` worlds
+of ``robots`` robots side by side as slots, ``VecMonitor`` records each robot-episode's return
+and ``success``, and ``VecNormalize`` keeps running statistics of observations and rewards.
+Hyperparameters are in ``conf/train/ppo.yaml``; every key can be set on the command line
+(``train.learning_rate=1e-4``, ``env.reward.in_contact_per_s=-2``, ``n_procs=2``).
+
+The run folder, ``results/train/<timestamp>_<pid>/`` (``results/train/latest`` points at the
+newest), holds what ``agent=learned checkpoint=<folder>`` loads, ``policy.zip``,
+``vecnormalize.pkl`` and ``checkpoint.json`` (observation size and scales), and beside them the
+resolved ``config.yaml``, the learning curve (``curve.csv``, ``curve.png``: mean return and
+success rate of the robot-episodes that ended in each stretch of ``log_every`` agent-steps) and
+``train.log`` with the progress lines (agent-steps, steps/s, ETA). With the same config and
+seed on one machine, the curve and the policy's weights are the same, bit for bit.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import hydra
+import numpy as np
+import pandas as pd
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig, OmegaConf
+
+from experiments import cli, job
+from sandbox import contract
+from sandbox.params import ConfigError
+
+log = logging.getLogger(__name__)
+
+cli.register_resolvers()
+
+POLICY, NORMALIZATION, CHECKPOINT = "policy.zip", "vecnormalize.pkl", "checkpoint.json"
+"""The files of a checkpoint (a training run's folder)."""
+
+CURVE = ["agent_steps", "episodes", "return_mean", "success_rate"]
+"""Columns of ``curve.csv``."""
+
+
+def whole(cfg: DictConfig, key: str, low: int) -> int:
+    """``cfg[key]`` as an int (``2e6`` is fine), or a one-line error unless it is >= ``low``."""
+    value = cfg[key]
+    number = value if isinstance(value, int | float) and not isinstance(value, bool) else None
+    if number is None or not math.isfinite(number) or number != int(number) or number < low:
+        raise ConfigError(f"{key}={value!r} must be a whole number >= {low}")
+    return int(number)
+
+
+def make_model(cfg: DictConfig, venv, seed: int):
+    """The PPO learner of ``cfg.train`` on ``venv``."""
+    from stable_baselines3 import PPO
+
+    p = cfg.train
+    if p.algorithm != "ppo":
+        raise ConfigError(f"train.algorithm={p.algorithm!r} is unknown; choose one of ['ppo']")
+    keys = ["learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda"]
+    keys += ["clip_range", "ent_coef", "vf_coef", "max_grad_norm"]
+    return PPO(
+        "MlpPolicy",
+        venv,
+        seed=seed,
+        device="cpu",
+        policy_kwargs={"net_arch": list(p.net_arch)},
+        verbose=0,
+        **{key: p[key] for key in keys},
+    )
+
+
+def _progress_callback(total: int, every: int, rows: list[dict[str, Any]]):
+    """An SB3 callback: gathers finished robot-episodes, and every ``every`` agent-steps logs a
+    progress line and appends a curve row to ``rows``."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Progress(BaseCallback):
+        def _on_training_start(self) -> None:
+            self.start, self.next = time.perf_counter(), every
+            self.returns: list[float] = []
+            self.successes: list[bool] = []
+            self.episodes = 0
+
+        def _on_step(self) -> bool:
+            for info in self.locals["infos"]:
+                if "episode" in info:
+                    self.returns.append(float(info["episode"]["r"]))
+                    self.successes.append(bool(info["episode"]["success"]))
+            if self.num_timesteps >= self.next:
+                self.row()
+                self.next += every
+            return True
+
+        def _on_training_end(self) -> None:
+            if self.returns:
+                self.row()
+
+        def row(self) -> None:
+            self.episodes += len(self.returns)
+            mean = float(np.mean(self.returns)) if self.returns else math.nan
+            success = float(np.mean(self.successes)) if self.successes else math.nan
+            rows.append(
+                dict(zip(CURVE, (self.num_timesteps, self.episodes, mean, success), strict=False))
+            )
+            rate = self.num_timesteps / (time.perf_counter() - self.start)
+            eta = max(total - self.num_timesteps, 0) / rate
+            log.info(
+                "%d/%d agent-steps, %.0f steps/s, ETA %.0f s; %d episodes, return %.2f, "
+                "success %.3f",
+                self.num_timesteps,
+                total,
+                rate,
+                eta,
+                len(self.returns),
+                mean,
+                success,
+            )
+            self.returns, self.successes = [], []
+
+    return Progress()
+
+
+def plot_curve(curve: pd.DataFrame, path: Path, title: str) -> None:
+    """Mean return and success rate against agent-steps, one panel each."""
+    import matplotlib as mpl
+
+    mpl.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from experiments.figure_style import PAGE_WIDTH_IN, STYLE
+
+    with mpl.rc_context(STYLE):
+        fig, (left, right) = plt.subplots(1, 2, figsize=(PAGE_WIDTH_IN, 2.4))
+        steps = curve["agent_steps"] / 1e6
+        left.plot(steps, curve["return_mean"], color="#0072B2")
+        left.set(xlabel="agent-steps (millions)", ylabel="mean robot-episode return")
+        right.plot(steps, curve["success_rate"], color="#009E73")
+        right.set(xlabel="agent-steps (millions)", ylabel="success rate", ylim=(-0.02, 1.02))
+        fig.suptitle(title)
+        fig.tight_layout()
+        fig.savefig(path, format="png", metadata={"Software": None})
+        plt.close(fig)
+
+
+def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
+    """Train as ``cfg`` says and write the run's files into ``folder``; the learning curve."""
+    steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
+    n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
+    try:
+        import torch
+        from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+    except ImportError as error:
+        raise ConfigError(
+            f"training needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
+        ) from None
+    import sandbox
+
+    torch.set_num_threads(int(cfg.train.torch_threads))
+    torch.use_deterministic_algorithms(True)
+    kwargs = job.env_kwargs(cfg, scenario)
+    venv = sandbox.vec_env(n_envs, n_procs, **kwargs)
+    try:
+        (scale,) = venv.get_attr("obs_scale", [0])
+        venv = VecMonitor(venv, info_keywords=("success",))
+        venv = VecNormalize(venv, gamma=float(cfg.train.gamma), **cfg.train.normalize)
+        model = make_model(cfg, venv, seed)
+        rows: list[dict[str, Any]] = []
+        robots = venv.num_envs // n_envs
+        log.info(
+            "training %s agent-steps: %d worlds x %d robots of %s", steps, n_envs, robots, scenario
+        )
+        model.learn(total_timesteps=steps, callback=_progress_callback(steps, every, rows))
+        model.save(folder / POLICY)
+        venv.save(folder / NORMALIZATION)
+    finally:
+        venv.close()
+    meta = {
+        "obs_size": contract.OBS_SIZE,
+        "normalize_obs": bool(kwargs.get("normalize_obs", False)),
+        "obs_scale": [float(x) for x in scale],
+        "scenario": scenario,
+        "robots": robots,
+        "steps": model.num_timesteps,
+        "seed": seed,
+    }
+    job.write_json(meta, folder / CHECKPOINT)
+    (folder / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+    curve = pd.DataFrame(rows, columns=CURVE)
+    job.write_csv(curve, folder / "curve.csv")
+    plot_curve(curve, folder / "curve.png", f"PPO on {scenario}, {robots} robots, seed {seed}")
+    return curve
+
+
+@hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train")
+def main(cfg: DictConfig) -> None:
+    """The Hydra task: ``train``, its bad-input errors left for ``cli.main``."""
+    with cli.deferred_errors():
+        hc = HydraConfig.get()
+        folder = Path(hc.runtime.output_dir)
+        curve = train(cfg, folder, hc.runtime.choices.scenario)
+        last = curve.iloc[-1] if len(curve) else None
+        if last is not None:
+            print(
+                f"trained {int(last.agent_steps)} agent-steps: last return "
+                f"{last.return_mean:.2f}, success {last.success_rate:.3f}"
+            )
+        print(f"checkpoint in {folder}")
+
+
+if __name__ == "__main__":
+    cli.main(main)

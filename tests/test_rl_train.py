@@ -1,0 +1,139 @@
+"""``python -m experiments.train`` end to end, and its checkpoint through ``agent=learned``."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import sandbox
+from sandbox.params import ConfigError
+
+pytest.importorskip("stable_baselines3")
+
+ROOT = Path(__file__).resolve().parents[1]
+SMOKE = ["steps=20000", "n_envs=2", "train.n_steps=256", "log_every=4096", "env.max_time_s=60"]
+"""About 20k agent-steps on multi with 4 robots, episodes of 60 s so that some end."""
+
+
+def entry(module: str, args: list[str], results: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "SUR_RESULTS": str(results), "SDL_VIDEODRIVER": "dummy"}
+    return subprocess.run(
+        [sys.executable, "-m", module, *args],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory) -> Path:
+    results = tmp_path_factory.mktemp("results")
+    done = entry("experiments.train", SMOKE, results)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return (results / "train" / "latest").resolve()
+
+
+def test_training_writes_a_complete_run_folder(checkpoint):
+    for name in ("policy.zip", "vecnormalize.pkl", "checkpoint.json", "config.yaml"):
+        assert (checkpoint / name).is_file(), name
+    assert (checkpoint / "curve.png").stat().st_size > 10_000
+    curve = pd.read_csv(checkpoint / "curve.csv")
+    assert curve["agent_steps"].tolist() == [4096 * k for k in range(1, 6)]  # 2 x 4 x 256 a rollout
+    assert curve["episodes"].iloc[-1] > 0 and curve["success_rate"].between(0, 1).any()
+    meta = json.loads((checkpoint / "checkpoint.json").read_text())
+    assert meta["obs_size"] == 9 and meta["normalize_obs"] and meta["robots"] == 4
+    log = (checkpoint / "train.log").read_text()
+    assert "steps/s" in log and "ETA" in log
+
+
+def test_the_checkpoint_runs_through_experiments_run(checkpoint, tmp_path):
+    args = ["scenario=multi", "robots=4", "agent=learned", f"checkpoint={checkpoint}", "seeds=2"]
+    done = entry("experiments.run", args, tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    rows = pd.read_csv(tmp_path / "latest" / "episodes.csv")
+    assert rows["agent"].unique().tolist() == ["learned"] and len(rows) == 8
+
+
+def test_training_is_repeatable_for_a_seed(checkpoint, tmp_path):
+    from stable_baselines3 import PPO
+
+    done = entry("experiments.train", SMOKE, tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    again = tmp_path / "train" / "latest"
+    assert (again / "curve.csv").read_bytes() == (checkpoint / "curve.csv").read_bytes()
+    a = PPO.load(checkpoint / "policy.zip").policy.state_dict()
+    b = PPO.load(again / "policy.zip").policy.state_dict()
+    assert all(np.array_equal(a[k].numpy(), b[k].numpy()) for k in a)
+
+
+def test_the_controller_repeats_the_training_pipeline(checkpoint):
+    from agents.learned import LearnedController, load
+
+    controller = LearnedController(str(checkpoint))
+    policy, normalization, _ = load(str(checkpoint))
+    plain = sandbox.parallel_env(scenario="multi", robots=4)
+    scaled = sandbox.parallel_env(scenario="multi", robots=4, normalize_obs=True)
+    a, _ = plain.reset(seed=4)
+    b, _ = scaled.reset(seed=4)
+    mine = controller.decide(np.stack(list(a.values())))
+    obs = normalization.normalize_obs(np.stack(list(b.values())))
+    theirs, _ = policy.predict(obs.astype(np.float32), deterministic=True)
+    np.testing.assert_allclose(mine, np.clip(theirs, -1, 1), atol=1e-6)
+
+
+def test_a_checkpoint_for_another_observation_is_refused(checkpoint, tmp_path):
+    import gymnasium
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from agents.learned import LearnedController
+
+    class Ten(gymnasium.Env):
+        observation_space = gymnasium.spaces.Box(-1, 1, (10,), np.float32)
+        action_space = gymnasium.spaces.Box(-1, 1, (2,), np.float32)
+
+        def reset(self, seed=None, options=None):
+            return np.zeros(10, np.float32), {}
+
+        def step(self, action):
+            return np.zeros(10, np.float32), 0.0, True, False, {}
+
+    venv = VecNormalize(DummyVecEnv([Ten]))
+    PPO("MlpPolicy", venv, n_steps=8, batch_size=8, device="cpu").save(tmp_path / "policy.zip")
+    venv.save(tmp_path / "vecnormalize.pkl")
+    meta = json.loads((checkpoint / "checkpoint.json").read_text())
+    (tmp_path / "checkpoint.json").write_text(json.dumps({**meta, "obs_size": 10}))
+    with pytest.raises(ConfigError, match="observations of size 10, the env gives 9"):
+        LearnedController(str(tmp_path))
+    with pytest.raises(ConfigError, match=r"sonar range \(m\) of 0\.8, this condition has 1\.2"):
+        LearnedController(str(checkpoint), sonar={"max_range_m": 1.2})
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["agent=learned"], "agent=learned needs checkpoint="),
+        (["agent=learned", "checkpoint=/no/such/run"], "is not a folder"),
+    ],
+)
+def test_a_missing_checkpoint_is_a_one_line_error(args, message, tmp_path):
+    done = entry("experiments.run", ["scenario=multi", "seeds=1", *args], tmp_path)
+    assert done.returncode == 2
+    assert done.stderr.strip().count("\n") == 0 and message in done.stderr
+
+
+def test_bad_training_input_is_a_one_line_error(tmp_path):
+    done = entry("experiments.train", ["steps=-5"], tmp_path)
+    assert (
+        done.returncode == 2
+        and done.stderr.strip() == "error: steps=-5 must be a whole number >= 1"
+    )
