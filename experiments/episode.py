@@ -74,6 +74,8 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
     obs, infos = env.reset(seed=seed)
     for i, controller in enumerate(controllers):
         controller.reset(controller_seed(seed, i))
+        if hasattr(controller, "attach"):  # a privileged controller reads env.scene()
+            controller.attach(env, i)
     agents = list(env.possible_agents)
     world = env.world
     samples: list[list[tuple]] = [[] for _ in agents]
