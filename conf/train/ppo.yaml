@@ -1,7 +1,7 @@
 # Stable-Baselines3 PPO, one policy shared by every robot (each robot is a slot of the VecEnv).
 algorithm: ppo
 learning_rate: 0.0003
-n_steps: 2048                    # steps per slot per rollout: 2048 x n_envs x robots agent-steps
+n_steps: 512                     # steps per slot per rollout: 512 x n_envs x robots agent-steps
 batch_size: 256                  # minibatch (agent-steps)
 n_epochs: 10
 gamma: 0.99                      # discount per 0.1 s control step (a 10 s horizon)
