@@ -44,6 +44,7 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/env_step.py
 	$(PY) benchmarks/agents.py
 	$(PY) benchmarks/fuzzy_speed.py
+	$(PY) benchmarks/train_step.py
 
 # The tables and figures the README shows, regenerated from real runs.
 readme: $(STAMP)

@@ -53,16 +53,20 @@ def whole(cfg: DictConfig, key: str, low: int) -> int:
     return int(number)
 
 
-def make_model(cfg: DictConfig, venv, seed: int):
-    """The PPO learner of ``cfg.train`` on ``venv``."""
+def make_model(cfg: DictConfig, venv, seed: int | None):
+    """The PPO learner of ``cfg.train`` on ``venv`` (an SB3 VecEnv), with ``VecMonitor``
+    (recording ``success``) and ``VecNormalize`` wrapped around it: (model, wrapped venv)."""
     from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
+    venv = VecMonitor(venv, info_keywords=("success",))
+    venv = VecNormalize(venv, gamma=float(cfg.train.gamma), **cfg.train.normalize)
     p = cfg.train
     if p.algorithm != "ppo":
         raise ConfigError(f"train.algorithm={p.algorithm!r} is unknown; choose one of ['ppo']")
     keys = ["learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda"]
     keys += ["clip_range", "ent_coef", "vf_coef", "max_grad_norm"]
-    return PPO(
+    model = PPO(
         "MlpPolicy",
         venv,
         seed=seed,
@@ -71,6 +75,7 @@ def make_model(cfg: DictConfig, venv, seed: int):
         verbose=0,
         **{key: p[key] for key in keys},
     )
+    return model, venv
 
 
 def _progress_callback(total: int, every: int, rows: list[dict[str, Any]]):
@@ -151,8 +156,8 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
     steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
     n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
     try:
+        import stable_baselines3  # noqa: F401
         import torch
-        from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
     except ImportError as error:
         raise ConfigError(
             f"training needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
@@ -165,11 +170,9 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
     venv = sandbox.vec_env(n_envs, n_procs, **kwargs)
     try:
         (scale,) = venv.get_attr("obs_scale", [0])
-        venv = VecMonitor(venv, info_keywords=("success",))
-        venv = VecNormalize(venv, gamma=float(cfg.train.gamma), **cfg.train.normalize)
-        model = make_model(cfg, venv, seed)
-        rows: list[dict[str, Any]] = []
         robots = venv.num_envs // n_envs
+        model, venv = make_model(cfg, venv, seed)
+        rows: list[dict[str, Any]] = []
         log.info(
             "training %s agent-steps: %d worlds x %d robots of %s", steps, n_envs, robots, scenario
         )
