@@ -1,0 +1,64 @@
+"""``python -m experiments.rate_difference <sweep folder>``: rate differences with a paired CI.
+
+``comparison.csv`` gives each agent's rate difference from the reference with Fisher's test,
+which treats every robot-episode as independent. The robots of one episode share a world and
+meet each other, so this table resamples whole seeds instead: for each seed, the agent's rate
+over its robots minus the reference's on the same seed (same layout), and the 95 % BCa bootstrap
+CI of the mean of those per-seed differences (``stats.bootstrap_ci``). With the same robots per
+seed the mean is exactly the difference of the two rates. It prints a Markdown table, one row
+per condition and agent, and writes it to ``<sweep folder>/rate_difference.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+
+from experiments import stats, tables
+
+
+def rate_differences(
+    episodes: pd.DataFrame, reference: str = "fuzzy", rate: str = "success"
+) -> pd.DataFrame:
+    """Per condition and agent: n seeds, both rates, their difference and its paired CI."""
+    keys = tables.condition_keys(episodes)
+    rows = []
+    for condition, group in episodes.groupby(keys, sort=True, dropna=False):
+        per_seed = group.groupby(["agent", "seed"])[rate].mean().unstack("agent")
+        if reference not in per_seed:
+            continue
+        for agent in sorted(set(per_seed) - {reference}):
+            pair = per_seed[[agent, reference]].dropna()
+            difference = pair[agent] - pair[reference]
+            low, high = stats.bootstrap_ci(difference.to_numpy())
+            rows.append(
+                {
+                    **dict(zip(keys, condition, strict=True)),
+                    "agent": agent,
+                    "seeds": len(pair),
+                    f"{rate}_agent": pair[agent].mean(),
+                    f"{rate}_{reference}": pair[reference].mean(),
+                    "difference": difference.mean(),
+                    "ci_low": low,
+                    "ci_high": high,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("sweep", type=Path, help="a sweep folder holding episodes.csv")
+    parser.add_argument("--reference", default="fuzzy", help="agent label to compare against")
+    parser.add_argument("--rate", default="success", help="a 0/1 column of episodes.csv")
+    args = parser.parse_args()
+    table = rate_differences(pd.read_csv(args.sweep / "episodes.csv"), args.reference, args.rate)
+    text = tables.to_markdown(table)
+    (args.sweep / "rate_difference.md").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
