@@ -9,7 +9,7 @@ DEV_STAMP := $(VENV)/.installed-dev
 export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
 
-.PHONY: sweep test lint bench readme install install-dev clean
+.PHONY: sweep test lint bench readme readme-rl install install-dev clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -60,6 +60,24 @@ readme: $(STAMP)
 	cp results/latest/figures/sweep_obstacle_speed.png results/readme/
 	$(PY) examples/04_scenario_pictures.py results/readme
 	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
+	$(MAKE) readme-rl
+
+# The Training with RL section: the 2 M agent-step run, then the 30-seed comparisons on multi.
+RL_RUN := results/readme/ppo_multi4
+readme-rl: $(DEV_STAMP)
+	$(PY) -m experiments.train steps=2000000 n_procs=2 log_every=65536
+	mkdir -p $(RL_RUN)
+	cd results/train/latest && cp policy.zip vecnormalize.pkl checkpoint.json config.yaml \
+		train.log curve.csv curve.png $(CURDIR)/$(RL_RUN)/
+	$(PY) -m experiments.sweep scenario=multi robots=4 agent=fuzzy,basic,learned,orca,random \
+		checkpoint=$(RL_RUN) name=rl_multi4
+	$(PY) -m experiments.rate_difference results/latest
+	cd results/latest && for f in summary comparison rate_difference; do \
+		cp $$f.md $(CURDIR)/results/readme/rl_multi4_$$f.md; done
+	$(PY) -m experiments.sweep scenario=multi robots=8 agent=fuzzy,basic,orca name=rl_multi8
+	$(PY) -m experiments.rate_difference results/latest
+	cd results/latest && for f in summary comparison rate_difference; do \
+		cp $$f.md $(CURDIR)/results/readme/rl_multi8_$$f.md; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info

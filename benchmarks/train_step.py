@@ -5,7 +5,8 @@ VecMonitor and VecNormalize, 4 copies) trains for the same number of agent-steps
 (``sandbox.vec_env``, 4 worlds x 4 robots, in one process) and on MPE2's ``simple_spread``
 (``v4``, or ``v3`` under an older mpe2; N=4, continuous actions), vectorised the usual way with
 SuperSuit (``pettingzoo_env_to_vec_env_v1``, ``concat_vec_envs_v1``), in the same run. It prints
-agent-steps/s of each, their ratio, and the share of the time the learner's own updates take.
+agent-steps/s of each, their ratio, and the share of the time the learner's own updates take;
+then the vec env's own stepping rate (random actions, no learner) in one and in two processes.
 Needs the rl and bench extras. Run: ``python benchmarks/train_step.py [agent-steps]``.
 """
 
@@ -20,6 +21,7 @@ from pathlib import Path
 sys.path.remove(str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import numpy as np
 from hydra import compose, initialize_config_module
 
 import sandbox
@@ -59,6 +61,21 @@ def train_rate(cfg, venv, steps: int) -> tuple[float, float]:
     return model.num_timesteps / seconds, updates / seconds
 
 
+def stepping_rate(cfg, procs: int, steps: int) -> float:
+    """Agent-steps/s of ``sandbox.vec_env`` alone, random actions, ``procs`` processes."""
+    venv = sandbox.vec_env(cfg.n_envs, procs, **job.env_kwargs(cfg, "multi"))
+    venv.seed(0)
+    venv.reset()
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, (steps // venv.num_envs, venv.num_envs, 2))
+    start = time.perf_counter()
+    for row in actions:
+        venv.step(row)
+    seconds = time.perf_counter() - start
+    venv.close()
+    return actions.shape[0] * venv.num_envs / seconds
+
+
 def main(steps: int = STEPS) -> None:
     import supersuit
     import torch
@@ -82,6 +99,8 @@ def main(steps: int = STEPS) -> None:
     for label, rate, share in rows:
         print(f"{label:<26} {rate:>14,.0f} {share:>10.0%}")
     print(f"ratio (ours / MPE2): {rows[0][1] / rows[1][1]:.2f}")
+    one, two = (stepping_rate(cfg, procs, steps) for procs in (1, 2))
+    print(f"vec env stepping alone: {one:,.0f} agent-steps/s in 1 process, {two:,.0f} in 2")
 
 
 if __name__ == "__main__":

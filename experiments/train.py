@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -78,9 +79,11 @@ def make_model(cfg: DictConfig, venv, seed: int | None):
     return model, venv
 
 
-def _progress_callback(total: int, every: int, rows: list[dict[str, Any]]):
+def _progress_callback(
+    total: int, every: int, rows: list[dict[str, Any]], save: Callable[[], None]
+):
     """An SB3 callback: gathers finished robot-episodes, and every ``every`` agent-steps logs a
-    progress line and appends a curve row to ``rows``."""
+    progress line, appends a curve row to ``rows`` and calls ``save``."""
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Progress(BaseCallback):
@@ -125,6 +128,7 @@ def _progress_callback(total: int, every: int, rows: list[dict[str, Any]]):
                 success,
             )
             self.returns, self.successes = [], []
+            save()
 
     return Progress()
 
@@ -167,33 +171,36 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
     torch.set_num_threads(int(cfg.train.torch_threads))
     torch.use_deterministic_algorithms(True)
     kwargs = job.env_kwargs(cfg, scenario)
+    (folder / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     venv = sandbox.vec_env(n_envs, n_procs, **kwargs)
+    rows: list[dict[str, Any]] = []
     try:
         (scale,) = venv.get_attr("obs_scale", [0])
         robots = venv.num_envs // n_envs
         model, venv = make_model(cfg, venv, seed)
-        rows: list[dict[str, Any]] = []
+        meta = {
+            "obs_size": contract.OBS_SIZE,
+            "normalize_obs": bool(kwargs.get("normalize_obs", False)),
+            "obs_scale": [float(x) for x in scale],
+            "scenario": scenario,
+            "robots": robots,
+            "seed": seed,
+        }
+
+        def save() -> None:  # at every curve row, so that a run cut short leaves a checkpoint
+            model.save(folder / POLICY)
+            venv.save(folder / NORMALIZATION)
+            job.write_json({**meta, "steps": model.num_timesteps}, folder / CHECKPOINT)
+            job.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
+
         log.info(
             "training %s agent-steps: %d worlds x %d robots of %s", steps, n_envs, robots, scenario
         )
-        model.learn(total_timesteps=steps, callback=_progress_callback(steps, every, rows))
-        model.save(folder / POLICY)
-        venv.save(folder / NORMALIZATION)
+        model.learn(total_timesteps=steps, callback=_progress_callback(steps, every, rows, save))
+        save()
     finally:
         venv.close()
-    meta = {
-        "obs_size": contract.OBS_SIZE,
-        "normalize_obs": bool(kwargs.get("normalize_obs", False)),
-        "obs_scale": [float(x) for x in scale],
-        "scenario": scenario,
-        "robots": robots,
-        "steps": model.num_timesteps,
-        "seed": seed,
-    }
-    job.write_json(meta, folder / CHECKPOINT)
-    (folder / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     curve = pd.DataFrame(rows, columns=CURVE)
-    job.write_csv(curve, folder / "curve.csv")
     plot_curve(curve, folder / "curve.png", f"PPO on {scenario}, {robots} robots, seed {seed}")
     return curve
 

@@ -16,8 +16,9 @@ reward:                          # for learning agents; the paper's controllers 
   contact: -1.0                  # per contact that begins
   arrival: 10.0                  # once, on arrival
   time_per_s: -0.1               # per second of episode time
-  in_contact_per_s: -2.0         # per second spent touching anything (clearance under
-                                 # collision_slop_m), so pushing through costs as long as it lasts
+  in_contact_per_s: 0.0          # per second spent touching anything (clearance under
+                                 # collision_slop_m), so pushing through costs as long as it
+                                 # lasts; 0 switches it off (README, Training with RL)
   clearance_per_s: 0.0           # per second, times (1 - clearance / clearance_margin_m) inside
                                  # the margin: 0 switches this shaping off
   clearance_margin_m: 0.1        # gap below which the clearance term counts (m)
