@@ -41,9 +41,9 @@ def simple_spread(robots: int):
     return name, spread.parallel_env(N=robots, continuous_actions=True, max_cycles=1800)
 
 
-def train_rate(cfg, venv, steps: int) -> tuple[float, float]:
+def train_rate(cfg, venv, steps: int, recorded: tuple[str, ...]) -> tuple[float, float]:
     """(agent-steps/s of ``steps`` of training, share of the time in the learner's updates)."""
-    model, venv = make_model(cfg, venv, seed=None)  # SuperSuit's vec env has no seed()
+    model, venv = make_model(cfg, venv, None, recorded)  # SuperSuit's vec env has no seed()
     updates = 0.0
     train = model.train
 
@@ -92,8 +92,8 @@ def main(steps: int = STEPS) -> None:
         num_cpus=0,
         base_class="stable_baselines3",
     )
-    rows = [("multi, 4 robots", *train_rate(cfg, ours, steps))]
-    rows.append((f"MPE2 {name}, N=4", *train_rate(cfg, theirs, steps)))
+    rows = [("multi, 4 robots", *train_rate(cfg, ours, steps, ("success",)))]
+    rows.append((f"MPE2 {name}, N=4", *train_rate(cfg, theirs, steps, ())))
     print(f"PPO, {cfg.n_envs} copies, {steps:,} agent-steps each")
     print(f"{'env':<26} {'agent-steps/s':>14} {'in updates':>11}")
     for label, rate, share in rows:

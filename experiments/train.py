@@ -8,7 +8,8 @@ Hyperparameters are in ``conf/train/ppo.yaml``; every key can be set on the comm
 
 The run folder, ``results/train/<timestamp>_<pid>/`` (``results/train/latest`` points at the
 newest), holds what ``agent=learned checkpoint=<folder>`` loads, ``policy.zip``,
-``vecnormalize.pkl`` and ``checkpoint.json`` (observation size and scales), and beside them the
+``vecnormalize.pkl`` and ``checkpoint.json`` (observation size and scales; all three rewritten
+at every progress line, so a run cut short leaves a usable checkpoint), and beside them the
 resolved ``config.yaml``, the learning curve (``curve.csv``, ``curve.png``: mean return and
 success rate of the robot-episodes that ended in each stretch of ``log_every`` agent-steps) and
 ``train.log`` with the progress lines (agent-steps, steps/s, ETA). With the same config and
@@ -54,13 +55,13 @@ def whole(cfg: DictConfig, key: str, low: int) -> int:
     return int(number)
 
 
-def make_model(cfg: DictConfig, venv, seed: int | None):
+def make_model(cfg: DictConfig, venv, seed: int | None, recorded: tuple[str, ...] = ("success",)):
     """The PPO learner of ``cfg.train`` on ``venv`` (an SB3 VecEnv), with ``VecMonitor``
-    (recording ``success``) and ``VecNormalize`` wrapped around it: (model, wrapped venv)."""
+    (recording the infos' ``recorded`` keys) and ``VecNormalize`` around it: (model, venv)."""
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    venv = VecMonitor(venv, info_keywords=("success",))
+    venv = VecMonitor(venv, info_keywords=recorded)
     venv = VecNormalize(venv, gamma=float(cfg.train.gamma), **cfg.train.normalize)
     p = cfg.train
     if p.algorithm != "ppo":
