@@ -17,16 +17,18 @@ import time
 from pathlib import Path
 
 # This file's folder, first on the path when run as a script, holds an ``agents.py`` that would
-# shadow the ``agents`` package: import from the repo root instead.
-sys.path.remove(str(Path(__file__).resolve().parent))
+# shadow the ``agents`` package: import from the repo root instead (worker processes, which
+# import this file again, may not have it on the path).
+for _entry in [p for p in sys.path if p == str(Path(__file__).resolve().parent)]:
+    sys.path.remove(_entry)
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import numpy as np
-from hydra import compose, initialize_config_module
+import numpy as np  # noqa: E402
+from hydra import compose, initialize_config_module  # noqa: E402
 
-import sandbox
-from experiments import cli, job
-from experiments.train import make_model
+import sandbox  # noqa: E402
+from experiments import cli, job  # noqa: E402
+from experiments.train import make_model  # noqa: E402
 
 STEPS = 65536  # 8 PPO rollouts of 512 x 16 agent-steps
 
