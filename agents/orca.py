@@ -46,6 +46,10 @@ class OrcaController(GuidanceController):
         ignore_beyond_target: bool = True,
     ):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
+        try:
+            import pyrvo  # noqa: F401
+        except ImportError:
+            raise ConfigError("agent=orca needs the orca extra: pip install -e '.[orca]'") from None
         self.mount_rad = np.radians(sonar_from(sonar).mount_deg)
         self.top_speed = float(self.pilot.constants[7])
         self.horizon_s, self.obstacle_horizon_s = time_horizon_s, obstacle_time_horizon_s
