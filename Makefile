@@ -1,6 +1,6 @@
 # Two entry points on a fresh machine with Python 3.11 and pip:
 #   make sweep   creates .venv, installs the project, runs the default study
-#   make test    creates .venv, installs the dev extras, runs the whole test suite
+#   make test    creates .venv, installs the dev, rl and orca extras, runs the whole test suite
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
@@ -9,7 +9,7 @@ DEV_STAMP := $(VENV)/.installed-dev
 export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
 
-.PHONY: sweep test lint bench readme install install-dev clean
+.PHONY: sweep test lint bench readme readme-rl install install-dev clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -23,7 +23,7 @@ $(STAMP): pyproject.toml | $(PY)
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
-	$(PY) -m pip install --quiet -e ".[dev]"
+	$(PY) -m pip install --quiet -e ".[dev,rl,orca]"  # rl: torch pinned (see pyproject.toml)
 	$(PY) -m sandbox.warmup
 	touch $@ $(STAMP)
 
@@ -49,6 +49,7 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/compile_times.py
 	$(PY) benchmarks/agents.py
 	$(PY) benchmarks/fuzzy_speed.py
+	$(PY) benchmarks/train_step.py
 
 # The tables and figures the README shows, regenerated from real runs.
 readme: $(STAMP)
@@ -66,6 +67,24 @@ readme: $(STAMP)
 	cp results/latest/figures/sweep_obstacle_speed.png results/readme/
 	$(PY) examples/04_scenario_pictures.py results/readme
 	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
+	$(MAKE) readme-rl
+
+# The Training with RL section: the 2 M agent-step run, then the 30-seed comparisons on multi.
+RL_RUN := results/readme/ppo_multi4
+readme-rl: $(DEV_STAMP)
+	$(PY) -m experiments.train steps=2000000 n_procs=2 log_every=65536
+	mkdir -p $(RL_RUN)
+	cd results/train/latest && cp policy.zip vecnormalize.pkl checkpoint.json config.yaml \
+		train.log curve.csv curve.png $(CURDIR)/$(RL_RUN)/
+	$(PY) -m experiments.sweep scenario=multi robots=4 agent=fuzzy,basic,learned,orca,random \
+		checkpoint=$(RL_RUN) name=rl_multi4
+	$(PY) -m experiments.rate_difference results/latest
+	cd results/latest && for f in summary comparison rate_difference; do \
+		cp $$f.md $(CURDIR)/results/readme/rl_multi4_$$f.md; done
+	$(PY) -m experiments.sweep scenario=multi robots=8 agent=fuzzy,basic,orca name=rl_multi8
+	$(PY) -m experiments.rate_difference results/latest
+	cd results/latest && for f in summary comparison rate_difference; do \
+		cp $$f.md $(CURDIR)/results/readme/rl_multi8_$$f.md; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -283,7 +283,8 @@ class EpisodeSettings:
     max_time_s: float = ruled(gt=0, unit="s")
     arrival_tolerance_m: float = ruled(ge=0.005, unit="m; at most the tank's diagonal")
     terminate_on_collision: bool = ruled(kind=bool)
-    forcing: str = "auto"  # checked against sandbox.world.FORCING by the env
+    forcing: str  # checked against sandbox.world.FORCING by the env
+    normalize_obs: bool = ruled(kind=bool)
     reward: Mapping[str, float] = dataclasses.field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -296,7 +297,11 @@ class EpisodeSettings:
         if unknown:
             raise ConfigError(f"reward: unknown key(s) {unknown}; allowed: {sorted(defaults)}")
         weight = Rule(ge=-1e6, le=1e6)
-        merged = {k: weight.check(given.get(k, v), f"reward.{k}") for k, v in defaults.items()}
+        rules = {"clearance_margin_m": Rule(gt=0, le=10, unit="m")}
+        merged = {
+            k: rules.get(k, weight).check(given.get(k, v), f"reward.{k}")
+            for k, v in defaults.items()
+        }
         object.__setattr__(self, "reward", merged)
 
 
