@@ -5,10 +5,10 @@ that robot's own end (arrival, or the time limit), and turns each into a metric 
 (``experiments.metrics``). Controller seeds derive from the episode seed, so a row depends on
 nothing but the config and the seed.
 
-Clearance is measured apart for obstacles (static ones, movers, other robots) and for the tank
-walls, at every control step: the walls from the tank's bounds, the rest with the world's own
-compiled kernel on its circles and the boxes' edges. ``pass_side`` is read from the recorded
-tracks after the episode.
+The loop sees the world only through the env's public views (``sandbox.scene``): ``env.scene()``
+after every control step gives poses, the clearances to obstacles (static ones, movers, other
+robots) and to the tank walls apart, energy and the movers' positions; ``env.layout()`` gives
+the episode's fixed geometry. ``pass_side`` is read from the recorded tracks after the episode.
 """
 
 from __future__ import annotations
@@ -22,7 +22,6 @@ import numpy as np
 
 from agents.base import act_all
 from experiments.metrics import Trajectory, episode_metrics, pass_side
-from sandbox import raycast
 
 
 @dataclasses.dataclass
@@ -48,38 +47,17 @@ class Episode:
     scene: Scene
 
 
-def _scene(world, mover_tracks: np.ndarray) -> Scene:
-    from sandbox.shapes import Circle
-
-    obstacles = world.spec.obstacles
-    circles = [(o.x, o.y, o.r) for o in obstacles if isinstance(o, Circle)]
-    boxes = [o.corners() for o in obstacles if not isinstance(o, Circle)]
-    radii = [next(iter(b.shapes)).radius for b in world.movers]
+def _scene(layout, mover_tracks: np.ndarray) -> Scene:
+    """The episode's geometry from the env's ``layout()`` and the movers' tracks."""
     return Scene(
-        bounds=np.array(world.spec.bounds, dtype=float),
-        circles=np.array(circles, dtype=float).reshape(-1, 3),
-        boxes=np.array(boxes, dtype=float).reshape(-1, 4, 2),
-        starts=np.array([r.start for r in world.spec.robots], dtype=float),
-        targets=np.array([r.target for r in world.spec.robots], dtype=float),
+        bounds=np.array(layout.bounds, dtype=float),
+        circles=np.array(layout.circles),
+        boxes=np.array(layout.boxes),
+        starts=np.array(layout.starts),
+        targets=np.array(layout.targets),
         movers=np.asarray(mover_tracks, dtype=float),
-        mover_radius=np.array(radii, dtype=float),
+        mover_radius=np.array(layout.mover_radius_m),
     )
-
-
-def box_edges(world) -> np.ndarray:
-    """The edges (k, 4: ax, ay, bx, by) of the world's box obstacles, without the tank walls."""
-    from sandbox.shapes import Circle
-
-    edges = [e for o in world.spec.obstacles if not isinstance(o, Circle) for e in o.segments()]
-    return np.array(edges, dtype=float).reshape(-1, 4)
-
-
-def wall_gaps(world) -> np.ndarray:
-    """Each robot's hull-to-wall gap now (m): its distance to the nearest side of the tank."""
-    xmin, ymin, xmax, ymax = world.spec.bounds
-    x, y = world.poses[:, 0], world.poses[:, 1]
-    inside = np.minimum.reduce([x - xmin, xmax - x, y - ymin, ymax - y])
-    return inside - world.robot.radius_m
 
 
 def obstacle_tracks(
@@ -125,26 +103,24 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
         if hasattr(controller, "attach"):  # a privileged controller reads env.scene()
             controller.attach(env, i)
     agents = list(env.possible_agents)
-    world = env.world
+    layout = env.layout()
     samples: list[list[tuple]] = [[] for _ in agents]
     gaps = {"obstacles": np.full(len(agents), np.inf), "walls": np.full(len(agents), np.inf)}
-    edges, hull = box_edges(world), world.robot.radius_m
     last_info = dict(infos)
 
-    def record(i: int) -> None:
-        x, y, psi, _, _, r = world.robot_states[i]
-        samples[i].append((world.time_s, x, y, psi, r))
+    def record(index: list[int]):
+        """Sample the robots ``index`` (those still in their episode) and update their smallest
+        gaps; the env's scene now."""
+        now = env.scene()
+        for i in index:
+            x, y, psi = now.robot_poses[i]
+            samples[i].append((now.time_s, x, y, psi, now.robot_velocities[i, 2]))
+        for key, gap in (("obstacles", now.obstacle_clearance_m), ("walls", now.wall_clearance_m)):
+            gaps[key][index] = np.minimum(gaps[key][index], gap[index])
+        return now
 
-    def measure(index: list[int]) -> None:
-        """Update the smallest gaps of the robots ``index`` (those still in their episode)."""
-        near = raycast.clearance(world.poses[:, :2], hull, world.circles, edges)
-        for key, now in (("obstacles", near), ("walls", wall_gaps(world))):
-            gaps[key][index] = np.minimum(gaps[key][index], now[index])
-
-    movers = [world.mover_states()[:, :2].copy()]
-    for i in range(len(agents)):
-        record(i)
-    measure(list(range(len(agents))))
+    now = record(list(range(len(agents))))
+    movers = [now.mover_positions]
     if frames is not None:
         frames.append(env.render())
     while env.agents:
@@ -152,35 +128,35 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
         index = [agents.index(a) for a in active]
         actions = act_all([controllers[i] for i in index], np.stack([obs[a] for a in active]))
         obs, _, _, _, infos = env.step(dict(zip(active, actions, strict=True)))
-        for agent, i in zip(active, index, strict=True):
-            record(i)
+        for agent in active:
             last_info[agent] = infos[agent]
-        measure(index)
-        movers.append(world.mover_states()[:, :2].copy())
+        now = record(index)
+        movers.append(now.mover_positions)
         if frames is not None:
             frames.append(env.render())
 
-    scene = _scene(world, np.stack(movers, axis=1))
+    scene = _scene(layout, np.stack(movers, axis=1))
+    hull = layout.robot_radius_m
     rows, trajectories = [], []
     for i, agent in enumerate(agents):
         t, x, y, psi, r = (np.array(v) for v in zip(*samples[i], strict=True))
         traj = Trajectory(t, x, y, psi, r)
-        spec = world.spec.robots[i]
+        start, target = tuple(layout.starts[i].tolist()), tuple(layout.targets[i].tolist())
         info = last_info[agent]
         row = episode_metrics(
             traj,
-            spec.start,
-            spec.target,
+            start,
+            target,
             reached=info["reached"],
             collisions=info["contacts"],
             min_clearance_obstacles_m=_finite(gaps["obstacles"][i]),
             min_clearance_walls_m=float(gaps["walls"][i]),
-            energy_j=float(world.energy_j[i]),
+            energy_j=float(now.energy_j[i]),
             max_time_s=env.max_time_s,
         )
         centres, radii = obstacle_tracks(scene, samples, i, hull)
-        reach = env.sonar_params.max_range_m
-        side = pass_side(traj.xy_m, spec.start, spec.target, centres, radii, hull, reach)
+        reach = layout.sonar_range_m
+        side = pass_side(traj.xy_m, start, target, centres, radii, hull, reach)
         rows.append({"seed": seed, "robot": i, **row, "pass_side": side})
         trajectories.append(traj)
     return Episode(rows, trajectories, scene)

@@ -174,14 +174,13 @@ def check(cfg: DictConfig, scenario: str) -> None:
 
 def condition(env) -> dict[str, Any]:
     """The condition columns of the episode ``env`` has just run."""
-    world = env.world
-    speed = float(env.scenario.get("obstacle_speed") or 0.0) if world.movers else 0.0
+    layout = env.layout()
     return {
-        "scenario": env.scenario["name"],
-        "obstacles": len(world.spec.obstacles),
-        "obstacle_speed": speed,
+        "scenario": layout.scenario,
+        "obstacles": layout.obstacles,
+        "obstacle_speed": layout.obstacle_speed_m_s,
         "robots": len(env.possible_agents),
-        "noise": float(env.sonar_params.noise_std_m),
+        "noise": layout.sonar_noise_std_m,
     }
 
 

@@ -15,7 +15,7 @@ from pettingzoo import ParallelEnv
 from sandbox import contract, scenarios
 from sandbox.observe import observe
 from sandbox.params import ConfigError, Rule, episode_settings, robot_from, show, sonar_from
-from sandbox.scene import Scene, snapshot
+from sandbox.scene import Layout, Scene, layout, snapshot
 from sandbox.world import FORCING, World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -52,7 +52,9 @@ class SURParallelEnv(ParallelEnv):
 
     A sonar reading equal to the max range (0.8 m by default) means no echo. Velocities are
     clipped to the bounds. Ground truth (pose, clearance, contacts, ``reached``, ``success``)
-    is in ``infos``, never in the observation. Later additions will go after index 8.
+    is in ``infos``, never in the observation. Later additions will go after index 8. Beyond
+    the robots' sensors, ``scene()`` and ``layout()`` (``sandbox.scene``) are the public,
+    read-only views of the state now and of the episode's fixed facts.
 
     With ``normalize_obs=True`` each index is divided by its physical bound ``obs_scale``:
     sonar ranges by the sonar's max range, alpha by pi, the target distance by the tank's
@@ -380,6 +382,11 @@ class SURParallelEnv(ParallelEnv):
         the privileged view, beyond any robot's own sensors."""
         active = [a in self.agents for a in self.possible_agents]
         return snapshot(self.world, self._targets, active)
+
+    def layout(self) -> Layout:
+        """What is fixed through the current episode (``sandbox.scene.Layout``): the tank, the
+        static obstacles, starts and targets, radii, and the condition's facts."""
+        return layout(self.world, self.scenario, self.sonar_params)
 
     def state(self) -> np.ndarray:
         """The global state, float32, laid out as ``state_space`` says."""

@@ -113,13 +113,14 @@ class World:
         self.space.collision_slop = collision_slop_m
         self.space.iterations = solver_iterations
         self._labels: dict[pymunk.Shape, tuple[int, int]] = {}
-        self._segments = self._add_tank(spec.bounds)
-        self._segments += self._add_obstacles(spec.obstacles)
+        walls = self._add_tank(spec.bounds)
+        edges = self._add_obstacles(spec.obstacles)
+        self.box_edges = np.array(edges, dtype=float).reshape(-1, 4)  # boxes' edges, no walls
         self.bodies = [self._add_robot(i, r) for i, r in enumerate(spec.robots)]
         self.movers = [self._add_mover(j, m) for j, m in enumerate(spec.movers)]
         self._scripts = [m.script for m in spec.movers]
         self._mover_radii = [m.radius_m for m in spec.movers]
-        self.segments = np.array(self._segments, dtype=float).reshape(-1, 4)
+        self.segments = np.array(walls + edges, dtype=float).reshape(-1, 4)
         static = [(o.x, o.y, o.r, -1.0) for o in spec.obstacles if isinstance(o, Circle)]
         self._n_static = len(static)
         mover_rows = [(*m.start, m.radius_m, -1.0) for m in spec.movers]

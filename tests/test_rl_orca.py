@@ -34,6 +34,8 @@ def scene(poses, velocities, targets, movers=()) -> Scene:
         mover_positions=np.array([p for p, _ in movers], dtype=float).reshape(m, 2),
         mover_velocities=np.array([v for _, v in movers], dtype=float).reshape(m, 2),
         mover_radius_m=np.full(m, 0.155),
+        obstacle_clearance_m=np.ones(n),
+        wall_clearance_m=np.ones(n),
     )
 
 

@@ -92,6 +92,15 @@ def test_sweep_writes_every_table_with_the_documented_columns(swept):
     assert (folder / "verdict.txt").read_text().count("\n") == 1
 
 
+def test_the_default_sweeps_rows_are_pinned_to_the_byte(swept):
+    """The rows of the tiny default sweep, as main wrote them before the env's public views
+    (``sandbox.scene``) replaced experiments' reads of the world. A change of behaviour shows
+    here as a diff; regenerate ``tests/data/sweep_episodes.csv`` only for a change meant."""
+    folder, _ = swept
+    pinned = Path(__file__).parent / "data" / "sweep_episodes.csv"
+    assert (folder / "episodes.csv").read_text() == pinned.read_text()
+
+
 def test_every_job_folder_keeps_its_resolved_config(swept):
     folder, _ = swept
     for name in JOBS:
