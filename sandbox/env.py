@@ -13,7 +13,7 @@ from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
 from sandbox import contract, scenarios
-from sandbox.observe import observe
+from sandbox.observe import COLUMNS, observe
 from sandbox.params import ConfigError, Rule, episode_settings, robot_from, show, sonar_from
 from sandbox.scene import Layout, Scene, layout, snapshot
 from sandbox.world import FORCING, World
@@ -191,13 +191,15 @@ class SURParallelEnv(ParallelEnv):
 
     def _observation_space(self) -> gymnasium.spaces.Box:
         xmin, ymin, xmax, ymax = self.world.spec.bounds
-        rng_max = self.sonar_params.max_range_m
-        diagonal = math.hypot(xmax - xmin, ymax - ymin)
-        s, w = SPEED_BOUND_M_S, YAW_RATE_BOUND_RAD_S
-        low = np.array([0, 0, 0, 0, -math.pi, 0, -s, -s, -w], np.float64)
-        high = np.array([rng_max] * 4 + [math.pi, diagonal, s, s, w], np.float64)
-        top_speed, top_rate = self.robot.top_speed_m_s, self.robot.top_yaw_rate_rad_s
-        scale = np.array([rng_max] * 4 + [math.pi, diagonal, top_speed, top_speed, top_rate])
+        quantities = {  # what contract.OBSERVATION's bounds and scales name
+            "max_range": self.sonar_params.max_range_m,
+            "diagonal": math.hypot(xmax - xmin, ymax - ymin),
+            "speed_bound": SPEED_BOUND_M_S,
+            "yaw_rate_bound": YAW_RATE_BOUND_RAD_S,
+            "top_speed": self.robot.top_speed_m_s,
+            "top_yaw_rate": self.robot.top_yaw_rate_rad_s,
+        }
+        low, high, scale = (np.array(c, np.float64) for c in contract.bounds(quantities))
         self.obs_scale = scale.astype(np.float32)  # the physical bound of each index
         if self.normalize_obs:  # clip at the bounds in physical units, then divide
             low, high = np.maximum(low, -scale), np.minimum(high, scale)
@@ -356,9 +358,8 @@ class SURParallelEnv(ParallelEnv):
     def _observe(self) -> np.ndarray:
         world = self.world
         out = np.empty((len(self.possible_agents), contract.OBS_SIZE), np.float32)
-        observe(
-            world.robot_states, self._targets, world.readings, self._obs_low, self._obs_high, out
-        )
+        states, readings = world.robot_states, world.readings
+        observe(states, self._targets, readings, self._obs_low, self._obs_high, COLUMNS, out)
         if self.normalize_obs:
             out *= self._obs_inverse_scale
             np.clip(out, self._space_low, self._space_high, out=out)
