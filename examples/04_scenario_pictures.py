@@ -1,4 +1,5 @@
-"""Render each scenario 15 s into an episode of the fuzzy planner: the README's pictures.
+"""Render every scenario (each conf/scenario/*.yaml) 15 s into an episode of the fuzzy planner:
+the README's pictures.
 
 Writes ``results/readme/scenario_<name>.png`` (or into the folder given as argument).
 """
@@ -12,14 +13,12 @@ import numpy as np
 import agents
 import sandbox
 from agents.base import act_all
+from sandbox.params import config_names
 
-SCENARIOS = {"front": {}, "side": {}, "random": {"obstacles": 20}, "multi": {"robots": 4}}
 out = Path(sys.argv[1] if len(sys.argv) > 1 else "results/readme")
 out.mkdir(parents=True, exist_ok=True)
-for name, config in SCENARIOS.items():
-    env = sandbox.parallel_env(
-        scenario=name, **config, render_mode="rgb_array", render_size=(480, 384)
-    )
+for name in config_names("scenario"):  # every conf/scenario/*.yaml, as configured
+    env = sandbox.parallel_env(scenario=name, render_mode="rgb_array", render_size=(480, 384))
     obs, _ = env.reset(seed=1)
     controllers = [agents.make("fuzzy") for _ in env.possible_agents]
     for _ in range(150):

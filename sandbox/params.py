@@ -133,6 +133,12 @@ def validate(instance: Any, where: str) -> None:
             object.__setattr__(instance, field.name, rule.check(getattr(instance, field.name), key))
 
 
+def config_names(group: str) -> list[str]:
+    """The names of the configs in ``conf/<group>/`` (its ``*.yaml`` files), sorted."""
+    files = (resources.files("conf") / group).iterdir()
+    return sorted(p.name[: -len(".yaml")] for p in files if p.name.endswith(".yaml"))
+
+
 def load_yaml(group: str, name: str) -> dict[str, Any]:
     """Return ``conf/<group>/<name>.yaml`` as a dict, resolving the two defaults-list forms the
     tree uses, as Hydra would: ``- base`` (another config of the same group, merged under this
@@ -141,11 +147,7 @@ def load_yaml(group: str, name: str) -> dict[str, Any]:
         raise ConfigError(f"{group}={show(name)} must be the name of a conf/{group}/*.yaml")
     path = resources.files("conf") / group / f"{name}.yaml"
     if not path.is_file():
-        choices = sorted(
-            p.name[:-5]
-            for p in (resources.files("conf") / group).iterdir()
-            if p.name.endswith(".yaml")
-        )
+        choices = config_names(group)
         raise ConfigError(f"{group}={name!r} is unknown; choose one of {choices}")
     node = OmegaConf.to_container(OmegaConf.create(path.read_text()), resolve=True)
     merged: dict[str, Any] = {}

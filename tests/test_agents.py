@@ -13,7 +13,7 @@ import sandbox
 from agents.base import act_all
 from agents.fuzzy import infer_one
 from sandbox import contract
-from sandbox.params import ConfigError, robot_params
+from sandbox.params import ConfigError, config_names, robot_params
 
 NAMES = ["fuzzy", "basic", "apf", "random"]
 ROOT = Path(__file__).resolve().parents[1]
@@ -167,4 +167,5 @@ def test_the_scenario_pictures_example_writes_one_picture_per_scenario(tmp_path)
         [sys.executable, str(script), str(tmp_path)], check=True, capture_output=True, timeout=180
     )
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == [f"scenario_{s}.png" for s in ("front", "multi", "random", "side")]
+    assert names == [f"scenario_{s}.png" for s in config_names("scenario")]
+    assert {"front", "side", "random", "multi"} <= set(config_names("scenario"))

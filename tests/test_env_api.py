@@ -16,16 +16,15 @@ from pettingzoo.test import (
 from pettingzoo.test.state_test import state_test
 
 import sandbox
+from sandbox.params import config_names
 
-CASES = [
-    {"scenario": "front"},
-    {"scenario": "side"},
-    {"scenario": "random", "obstacles": 20},
-    {"scenario": "multi", "robots": 1},
-    {"scenario": "multi", "robots": 4},
-    {"scenario": "front_agents"},
+CASES = [{"scenario": name} for name in config_names("scenario")] + [
+    {"scenario": "multi", "robots": 1},  # the multi-robot layout with a single robot
 ]
+"""Every ``conf/scenario/*.yaml`` as it is, so that a new file is checked without editing
+this list, and the cases its defaults do not show."""
 IDS = [f"{c['scenario']}-{c.get('robots', '')}" for c in CASES]
+ONE_AND_MANY = [{"scenario": "front"}, {"scenario": "front_agents"}]  # one robot, several
 
 
 @pytest.mark.parametrize("config", CASES, ids=IDS)
@@ -53,7 +52,7 @@ def test_state(config):
     state_test(sandbox.env(**config), sandbox.parallel_env(**config), num_cycles=20)
 
 
-@pytest.mark.parametrize("config", [CASES[0], CASES[-1]], ids=[IDS[0], IDS[-1]])
+@pytest.mark.parametrize("config", ONE_AND_MANY, ids=["front", "front_agents"])
 def test_max_cycles_truncates_every_agent(config):
     module = types.SimpleNamespace(
         parallel_env=functools.partial(sandbox.parallel_env, **config),
@@ -62,7 +61,7 @@ def test_max_cycles_truncates_every_agent(config):
     max_cycles_test(module)
 
 
-@pytest.mark.parametrize("config", [CASES[0], CASES[-1]], ids=[IDS[0], IDS[-1]])
+@pytest.mark.parametrize("config", ONE_AND_MANY, ids=["front", "front_agents"])
 def test_render(config):
     render_test(functools.partial(sandbox.env, **config))
 
