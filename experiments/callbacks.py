@@ -25,13 +25,19 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import job, progress, tables
+from experiments import formats, job, progress, tables
 from experiments.cli import first_line, grid
 from experiments.episode import load_episodes
 
 log = logging.getLogger(__name__)
 
-SHOWN = ("n", "success_rate", "time_s_mean", "path_length_m_mean", "min_clearance_obstacles_m_mean")
+PRINTED_METRICS = (
+    "n",
+    "success_rate",
+    "time_s_mean",
+    "path_length_m_mean",
+    "min_clearance_obstacles_m_mean",
+)
 """Summary columns printed to the terminal, after the condition keys and agent."""
 
 
@@ -120,10 +126,10 @@ def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, st
 
 def write_table(frame: pd.DataFrame, stem: Path, shown: pd.DataFrame | None = None) -> None:
     """``frame`` as ``<stem>.csv``, and ``shown`` (default: ``frame``) as ``.md`` and ``.tex``."""
-    job.write_csv(frame, stem.with_suffix(".csv"))
+    formats.write_csv(frame, stem.with_suffix(".csv"))
     shown = frame if shown is None else shown
-    stem.with_suffix(".md").write_text(tables.to_markdown(shown))
-    stem.with_suffix(".tex").write_text(tables.to_latex(shown))
+    stem.with_suffix(".md").write_text(formats.to_markdown(shown))
+    stem.with_suffix(".tex").write_text(formats.to_latex(shown))
 
 
 def figures(folder: Path, episodes: pd.DataFrame, summary: pd.DataFrame, scenes) -> None:
@@ -143,7 +149,7 @@ def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm
     verdicts: list[str] = []
     if not episodes.empty:
         rows = episodes.drop(columns="job")
-        job.write_csv(rows, sweep_dir / job.EPISODES)
+        formats.write_csv(rows, sweep_dir / job.EPISODES)
         summary = tables.summary(rows)
         comparison = tables.comparison(rows, reference=reference, correction=correction)
         verdicts = tables.verdict(comparison)
@@ -153,7 +159,7 @@ def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm
         figures(sweep_dir, episodes, summary, scenes)
     marker = sweep_dir / job.FAILED
     if failed:
-        job.write_json(failed, marker)
+        formats.write_json(failed, marker)
     else:
         marker.unlink(missing_ok=True)
     return Outcome(episodes, summary, comparison, failed, verdicts)
@@ -164,8 +170,8 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
     lines = []
     if not outcome.summary.empty:
         keys = tables.condition_keys(outcome.summary)
-        shown = [c for c in (*keys, "agent", *SHOWN) if c in outcome.summary.columns]
-        lines += ["", tables.to_markdown(outcome.summary[shown])]
+        shown = [c for c in (*keys, "agent", *PRINTED_METRICS) if c in outcome.summary.columns]
+        lines += ["", formats.to_markdown(outcome.summary[shown])]
         lines += [*outcome.verdicts, ""]
     for name, error in outcome.failed.items():
         lines.append(f"FAILED {name}: {error}")
@@ -191,7 +197,7 @@ class Aggregate(Callback):
             self.finish(sweep_dir)
         except Exception as error:  # recorded for the exit status, said in one line
             message = f"{type(error).__name__}: {first_line(error)}"
-            job.write_json({"aggregate": message}, sweep_dir / job.FAILED)
+            formats.write_json({"aggregate": message}, sweep_dir / job.FAILED)
             print(f"error: the tables were not written: {message}", file=sys.stderr, flush=True)
 
     def finish(self, sweep_dir: Path) -> Outcome:

@@ -37,7 +37,7 @@ from sandbox.params import ConfigError, Rule
 BAD_INPUT = 2
 """Exit status of a run stopped by bad input."""
 
-FAILED = 1
+JOBS_FAILED = 1
 """Exit status of a sweep in which some job failed."""
 
 INTERRUPTED = 130

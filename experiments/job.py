@@ -27,7 +27,6 @@ import hashlib
 import json
 import logging
 import math
-import os
 import time
 import traceback
 from collections.abc import Callable, Sequence
@@ -41,6 +40,7 @@ import agents
 import sandbox
 from experiments import progress
 from experiments.episode import Episode, run_episode, save_episodes
+from experiments.formats import write_atomic, write_csv, write_json
 from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
 from sandbox.params import ConfigError, Rule
@@ -55,7 +55,7 @@ movers), robot count, sonar noise (m, 1 sigma): what the world had, not what was
 (``sonar.dropout_prob=0.1``, ``robot.jet_thrust_n=0.2``), so that conditions those keys tell
 apart are never pooled."""
 
-SHOWN = {"agent", "scenario", "obstacles", "obstacle_speed", "robots", "reading"}
+SHOWN_BY_COLUMNS = {"agent", "scenario", "obstacles", "obstacle_speed", "robots", "reading"}
 """Overrides the condition columns or the agent label already show."""
 
 NOT_CONDITIONS = {
@@ -83,7 +83,7 @@ def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
         key = override.split("=", 1)[0].lstrip("+~")
         if key.startswith("agent."):
             agent.append(override.lstrip("+~")[len("agent.") :])
-        elif key not in SHOWN | NOT_CONDITIONS and not key.startswith("hydra"):
+        elif key not in SHOWN_BY_COLUMNS | NOT_CONDITIONS and not key.startswith("hydra"):
             variant.append(override.lstrip("+~"))
     return ",".join(sorted(agent)), ",".join(sorted(variant))
 
@@ -94,9 +94,6 @@ def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
     own = split_overrides(overrides)[0]
     return f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
 
-
-FLOAT_FORMAT = "%.9g"
-"""Every real number in a CSV file: nine significant digits, enough to read back the same text."""
 
 EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.json", "failed.json"
 """A job folder's files."""
@@ -217,26 +214,6 @@ def run_episodes(
 def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
     """Rows in condition, agent, seed, robot order: the same table whatever ran it, and when."""
     return frame.sort_values([*CONDITION, *IDENTITY], kind="stable", ignore_index=True)
-
-
-def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
-    """``write(temporary path)`` next to ``path``, then rename it to ``path`` in one step."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
-def write_csv(frame: pd.DataFrame, path: Path) -> None:
-    """``frame`` as CSV, without its index, reals in ``FLOAT_FORMAT``, atomically."""
-    write_atomic(path, lambda tmp: frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
-
-
-def write_json(data: dict, path: Path) -> None:
-    """``data`` as indented JSON, atomically."""
-    write_atomic(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2, sort_keys=True)))
 
 
 def fingerprint(cfg: DictConfig, scenario: str) -> str:

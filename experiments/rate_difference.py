@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from experiments import stats, tables
+from experiments import formats, stats, tables
 
 
 def rate_differences(
@@ -55,7 +55,7 @@ def main() -> None:
     parser.add_argument("--rate", default="success", help="a 0/1 column of episodes.csv")
     args = parser.parse_args()
     table = rate_differences(pd.read_csv(args.sweep / "episodes.csv"), args.reference, args.rate)
-    text = tables.to_markdown(table)
+    text = formats.to_markdown(table)
     (args.sweep / "rate_difference.md").write_text(text)
     print(text)
 

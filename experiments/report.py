@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from experiments import callbacks, stats, tables
+from experiments import callbacks, formats, stats
 from experiments.metrics import REACHED_ONLY, trajectory_deviation_m
 from sandbox.params import ConfigError, load_yaml, robot_params, sonar_params
 from sandbox.scenarios import scenario_config
@@ -545,7 +545,7 @@ def _beside(numbers: list[dict[str, Any]], summaries: list[pd.DataFrame]) -> pd.
 
 def _text(top, parts, seconds, claims, ablations, fig18, robustness, table3, beside) -> str:
     """report.md's text."""
-    md = tables.to_markdown
+    md = formats.to_markdown
     lines = [
         "# Reproduction of Guo, Li, Guo (2020)",
         "",

@@ -107,7 +107,7 @@ def run(argv: list[str]) -> int:
     path = report.write(top, every, config, seconds, argv)
     callbacks.point_link(top.parent.parent / "latest", top)
     print(f"report: {path}", flush=True)
-    return cli.FAILED if any(code != 0 for code in status.values()) else 0
+    return cli.JOBS_FAILED if any(code != 0 for code in status.values()) else 0
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from experiments import callbacks, cli, job, progress, tables
+from experiments import callbacks, cli, formats, job, progress, tables
 from experiments.metrics import REACHED_ONLY
 from sandbox.params import ConfigError
 from sandbox.record import Frames, check_path, save_animation
@@ -98,13 +98,13 @@ def run_condition(cfg: DictConfig) -> None:
 
     with progress.Heartbeat("run", cfg.seeds) as beat:
         rows, episodes = job.run_episodes(cfg, scenario, frames=frames, on_episode=beat.episode)
-    job.write_csv(rows, folder / job.EPISODES)
+    formats.write_csv(rows, folder / job.EPISODES)
     summary = tables.summary(rows)
-    job.write_csv(summary, folder / "summary.csv")
-    (folder / "summary.md").write_text(tables.to_markdown(summary))
+    formats.write_csv(summary, folder / "summary.csv")
+    (folder / "summary.md").write_text(formats.to_markdown(summary))
     keys = [*tables.condition_keys(rows), "agent"]
     head = ", ".join(f"{key}={rows[key].iloc[0]}" for key in keys)
-    print(f"\n{head}: {len(episodes)} episodes\n\n{tables.to_markdown(metrics_table(summary))}")
+    print(f"\n{head}: {len(episodes)} episodes\n\n{formats.to_markdown(metrics_table(summary))}")
     if animation:
         save_animation(frames.frames, animation, frames.fps)
         data = {

@@ -148,7 +148,7 @@ def launch(config_name: str, argv: list[str]) -> int:
         return cli.INTERRUPTED
     if plan is None:
         return 0
-    return cli.FAILED if (plan.folder / job.FAILED).is_file() else 0
+    return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0
 
 
 def interrupted(plan: cli.Plan, argv: list[str]) -> str:

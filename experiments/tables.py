@@ -14,7 +14,6 @@ bootstrap uses the same seed, so the same episodes, in any row order, give byte-
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Collection, Iterator, Sequence
 
 import numpy as np
@@ -321,70 +320,3 @@ def verdict(
 def _blank(value: object) -> bool:
     """True for a missing key value (NaN, None or an empty string, as a CSV reads it back)."""
     return value is None or value == "" or (isinstance(value, float) and math.isnan(value))
-
-
-def _cell(value: object, floatfmt: str) -> str:
-    """One table cell: NaN/None blank, booleans and integers as is, other reals in ``floatfmt``."""
-    if value is None or (isinstance(value, numbers.Real) and math.isnan(value)):
-        return ""
-    if isinstance(value, bool | np.bool_ | numbers.Integral):
-        return str(value)
-    if isinstance(value, numbers.Real):
-        return format(float(value), floatfmt)
-    return str(value)
-
-
-def _cells(df: pd.DataFrame, floatfmt: str) -> tuple[list[str], list[list[str]], list[bool]]:
-    """Header, formatted rows and which columns are numeric (right-aligned); no index."""
-    header = [str(column) for column in df.columns]
-    rows = [[_cell(v, floatfmt) for v in record] for record in df.itertuples(index=False)]
-    numeric = [
-        pd.api.types.is_numeric_dtype(df[c]) and not pd.api.types.is_bool_dtype(df[c])
-        for c in df.columns
-    ]
-    return header, rows, numeric
-
-
-def to_markdown(df: pd.DataFrame, floatfmt: str = ".3g") -> str:
-    """``df`` as a GitHub Markdown table (no index; NaN blank); needs no ``tabulate``."""
-    header, rows, numeric = _cells(df, floatfmt)
-
-    def line(cells: list[str]) -> str:
-        return "| " + " | ".join(cell.replace("|", r"\|") for cell in cells) + " |"
-
-    rule = ["---:" if right else "---" for right in numeric]
-    return "\n".join([line(header), line(rule), *map(line, rows)]) + "\n"
-
-
-LATEX_ESCAPES = {
-    "\\": r"\textbackslash{}",
-    "&": r"\&",
-    "%": r"\%",
-    "$": r"\$",
-    "#": r"\#",
-    "_": r"\_",
-    "{": r"\{",
-    "}": r"\}",
-    "~": r"\textasciitilde{}",
-    "^": r"\textasciicircum{}",
-}
-
-
-def _latex_escape(text: str) -> str:
-    return "".join(LATEX_ESCAPES.get(char, char) for char in text)
-
-
-def to_latex(df: pd.DataFrame, floatfmt: str = ".3g") -> str:
-    """``df`` as a booktabs ``tabular`` (no index; NaN blank); needs ``\\usepackage{booktabs}``.
-
-    Written by hand: pandas' ``Styler.to_latex`` needs jinja2, which the project does not
-    install.
-    """
-    header, rows, numeric = _cells(df, floatfmt)
-
-    def line(cells: list[str]) -> str:
-        return " & ".join(map(_latex_escape, cells)) + r" \\"
-
-    spec = "".join("r" if right else "l" for right in numeric)
-    body = [rf"\begin{{tabular}}{{{spec}}}", r"\toprule", line(header), r"\midrule"]
-    return "\n".join([*body, *map(line, rows), r"\bottomrule", r"\end{tabular}"]) + "\n"

@@ -31,7 +31,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import cli, job
+from experiments import cli, formats, job
 from sandbox import contract
 from sandbox.params import ConfigError
 
@@ -191,8 +191,8 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
         def save() -> None:  # at every curve row, so that a run cut short leaves a checkpoint
             model.save(folder / POLICY)
             venv.save(folder / NORMALIZATION)
-            job.write_json({**meta, "steps": model.num_timesteps}, folder / CHECKPOINT)
-            job.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
+            formats.write_json({**meta, "steps": model.num_timesteps}, folder / CHECKPOINT)
+            formats.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
 
         log.info(
             "training %s agent-steps: %d worlds x %d robots of %s", steps, n_envs, robots, scenario

@@ -23,7 +23,7 @@ import pytest
 from omegaconf import OmegaConf
 from test_sweep import sweep as entry
 
-from experiments import callbacks, cli, job, progress, sweep
+from experiments import callbacks, cli, formats, job, progress, sweep
 from sandbox.params import ConfigError
 
 cli.register_resolvers()
@@ -126,9 +126,9 @@ def test_resuming_with_other_overrides_is_refused_naming_the_keys(tmp_path):
 def write_job(sweep_dir: Path, name: str, rows: pd.DataFrame) -> None:
     folder = sweep_dir / name
     (folder / ".hydra").mkdir(parents=True)
-    job.write_csv(rows, folder / job.EPISODES)
+    formats.write_csv(rows, folder / job.EPISODES)
     (folder / job.TRAJECTORIES).write_bytes(b"")
-    job.write_json({"fingerprint": name}, folder / job.DONE)
+    formats.write_json({"fingerprint": name}, folder / job.DONE)
 
 
 def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monkeypatch):

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from scipy import stats as sp
 
-from experiments import stats, tables
+from experiments import formats, stats, tables
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -158,7 +158,7 @@ def test_verdict_reads_one_line_per_condition_and_agent_from_the_reference_side(
 
 def test_markdown_table_has_header_rule_and_rows_with_blank_nan():
     df = pd.DataFrame({"agent": ["fuzzy", "a|b"], "time_s": [23.456, math.nan], "n": [3, 4]})
-    text = tables.to_markdown(df, floatfmt=".1f")
+    text = formats.to_markdown(df, floatfmt=".1f")
     assert text.splitlines() == [
         "| agent | time_s | n |",
         "| --- | ---: | ---: |",
@@ -169,7 +169,7 @@ def test_markdown_table_has_header_rule_and_rows_with_blank_nan():
 
 def test_latex_table_is_booktabs_with_escaped_names():
     df = pd.DataFrame({"agent": ["fuzzy"], "path_length_m": [2.18], "success": [True]})
-    text = tables.to_latex(df)
+    text = formats.to_latex(df)
     assert text.splitlines() == [
         r"\begin{tabular}{lrl}",
         r"\toprule",
