@@ -208,8 +208,8 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
 
 @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train")
 def main(cfg: DictConfig) -> None:
-    """The Hydra task: ``train``, its bad-input errors left for ``cli.main``."""
-    with cli.deferred_errors():
+    """The Hydra task: ``train``; a bad value found only now still ends in one line."""
+    with cli.bad_input_exits():
         hc = HydraConfig.get()
         folder = Path(hc.runtime.output_dir)
         curve = train(cfg, folder, hc.runtime.choices.scenario)
