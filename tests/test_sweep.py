@@ -21,7 +21,7 @@ from experiments import job, progress, tables
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, config_names
 
 TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
 JOBS = ("agent=basic,env.max_time_s=20,seeds=2", "agent=fuzzy,env.max_time_s=20,seeds=2")
@@ -90,6 +90,15 @@ def test_sweep_writes_every_table_with_the_documented_columns(swept):
     comparison = pd.read_csv(folder / "comparison.csv")
     assert set(comparison["agent"]) == {"basic"} and set(comparison["reference"]) == {"fuzzy"}
     assert (folder / "verdict.txt").read_text().count("\n") == 1
+
+
+def test_the_default_sweeps_rows_are_pinned_to_the_byte(swept):
+    """The rows of the tiny default sweep, as main wrote them before the env's public views
+    (``sandbox.scene``) replaced experiments' reads of the world. A change of behaviour shows
+    here as a diff; regenerate ``tests/data/sweep_episodes.csv`` only for a change meant."""
+    folder, _ = swept
+    pinned = Path(__file__).parent / "data" / "sweep_episodes.csv"
+    assert (folder / "episodes.csv").read_text() == pinned.read_text()
 
 
 def test_every_job_folder_keeps_its_resolved_config(swept):
@@ -197,7 +206,29 @@ def test_agent_and_other_overrides_keep_conditions_apart():
     assert variant == "robot.jet_thrust_n=0.2,sonar.dropout_prob=0.1"
 
 
-@pytest.mark.parametrize("agent", ["fuzzy", "basic", "apf", "random"])
+def needs_input(name: str) -> bool:
+    """Whether agent ``name``, composed into a condition, lacks a value the command line must
+    give: a mandatory ``???`` (external's ``_target_``) or an interpolation of a key that is
+    null by default (learned's ``checkpoint``)."""
+    from hydra import compose, initialize_config_module
+
+    with initialize_config_module("conf", version_base="1.3"):
+        agent = compose("job", overrides=[f"agent={name}"]).agent
+    return any(
+        OmegaConf.is_missing(agent, key)
+        or (OmegaConf.is_interpolation(agent, key) and agent[key] is None)
+        for key in agent
+    )
+
+
+SELF_CONTAINED = [name for name in config_names("agent") if not needs_input(name)]
+
+
+def test_the_agents_that_need_input_are_the_expected_ones():
+    assert sorted(set(config_names("agent")) - set(SELF_CONTAINED)) == ["external", "learned"]
+
+
+@pytest.mark.parametrize("agent", SELF_CONTAINED)
 def test_every_agent_builds_from_a_composed_condition(agent):
     from hydra import compose, initialize_config_module
 
