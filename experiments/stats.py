@@ -4,7 +4,8 @@ Thin, NaN-safe wrappers over scipy with one convention throughout: NaN samples a
 before anything is computed, and a quantity that the data cannot define (too few samples, no
 spread) is NaN rather than a warning or an exception, so a sweep with a degenerate cell still
 produces its table. The paper ran each group 3 times with no test; these are what the sweep
-adds.
+adds. ``scipy.stats`` is imported by the functions that use it (half a second): the sweep's
+workers import this module for ``CORRECTIONS`` and never compute a statistic.
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import stats
 
 
 class Significance(NamedTuple):
@@ -53,6 +53,8 @@ def bootstrap_ci(
         return math.nan, math.nan
     if np.ptp(x) == 0:
         return float(x[0]), float(x[0])
+    from scipy import stats
+
     result = stats.bootstrap(
         (x,),
         np.mean,
@@ -72,6 +74,8 @@ def wilson_ci(successes: int, n: int, level: float = 0.95) -> tuple[float, float
     """
     if n == 0:
         return math.nan, math.nan
+    from scipy import stats
+
     z = stats.norm.ppf(0.5 + level / 2)
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
@@ -108,6 +112,8 @@ def vargha_delaney_a(a: ArrayLike, b: ArrayLike) -> float:
     a, b = _clean(a), _clean(b)
     if a.size == 0 or b.size == 0:
         return math.nan
+    from scipy import stats
+
     ranks = stats.rankdata(np.concatenate([a, b]))
     u_a = ranks[: a.size].sum() - a.size * (a.size + 1) / 2
     return float(u_a / (a.size * b.size))
@@ -125,6 +131,8 @@ def welch_t(a: ArrayLike, b: ArrayLike) -> Significance:
     sd_a, sd_b = a.std(ddof=1), b.std(ddof=1)
     if sd_a == 0 and sd_b == 0:
         return NAN_RESULT
+    from scipy import stats
+
     result = stats.ttest_ind_from_stats(
         a.mean(), sd_a, a.size, b.mean(), sd_b, b.size, equal_var=False
     )
@@ -139,6 +147,8 @@ def mann_whitney(a: ArrayLike, b: ArrayLike) -> Significance:
     a, b = _clean(a), _clean(b)
     if a.size == 0 or b.size == 0:
         return NAN_RESULT
+    from scipy import stats
+
     result = stats.mannwhitneyu(a, b, alternative="two-sided")
     return Significance(float(result.statistic), float(result.pvalue))
 
@@ -152,6 +162,8 @@ def fisher_exact(success_a: int, n_a: int, success_b: int, n_b: int) -> Signific
     if n_a == 0 or n_b == 0:
         return NAN_RESULT
     table = [[success_a, n_a - success_a], [success_b, n_b - success_b]]
+    from scipy import stats
+
     result = stats.fisher_exact(table, alternative="two-sided")
     return Significance(float(result.statistic), float(result.pvalue))
 
