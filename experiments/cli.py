@@ -14,6 +14,7 @@ Inside a Hydra task, ``bad_input_exits`` does the same for a bad value found onl
 from __future__ import annotations
 
 import contextlib
+import copy
 import dataclasses
 import itertools
 import os
@@ -178,12 +179,16 @@ class Plan:
 
 
 def preflight(
-    config_name: str, argv: Sequence[str], check: Callable[[DictConfig, DictConfig], None]
+    config_name: str,
+    argv: Sequence[str],
+    check: Callable[[DictConfig, DictConfig], None],
+    replayed: Sequence[str] = (),
 ) -> Plan | None:
     """Compose every job of the run or sweep and ``check(config, hydra.runtime.choices)``,
     which raises ``ConfigError`` for bad input; then check the launcher, the results folder and,
     for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds Hydra flags
-    or another sweeper than the basic one is configured."""
+    or another sweeper than the basic one is configured. Jobs that differ only in plain values
+    of the top-level keys ``replayed`` are composed once: those values are set on a copy."""
     from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
@@ -201,7 +206,11 @@ def preflight(
             jobs = [overrides]
         if jobs is None:
             return None
-        checked = [(job, _checked(config_name, job, check, multirun)) for job in jobs]
+        composed: dict[tuple[str, ...], tuple[DictConfig, DictConfig]] = {}
+        checked = [
+            (job, _checked(_composed(config_name, job, replayed, composed), job, check, multirun))
+            for job in jobs
+        ]
     _check_launcher(master)
     folder = Path(master.hydra.sweep.dir if multirun else master.hydra.run.dir).absolute()
     _check_writable(folder)
@@ -227,15 +236,51 @@ def _master(config_name: str, parsed: list[Override]) -> DictConfig:
     return compose(config_name, overrides=fixed, return_hydra_config=True)
 
 
-def _checked(config_name: str, job: list[str], check, multirun: bool) -> DictConfig:
-    """Job ``job`` composed and checked; its config without the ``hydra`` node. An error
-    names the job when there are several."""
+def _composed(
+    config_name: str,
+    job: list[str],
+    replayed: Sequence[str],
+    cache: dict[tuple[str, ...], tuple[DictConfig, DictConfig]],
+) -> tuple[DictConfig, DictConfig]:
+    """Job ``job``'s config without the ``hydra`` node, and its ``hydra.runtime.choices``. The
+    config is composed without the plain overrides of ``replayed`` keys (once per set of the
+    other overrides, kept in ``cache``) and those values are set on a copy: what composing
+    with them gives, as they are values of the primary config and no choices."""
     from hydra import compose
 
-    cfg = compose(config_name, overrides=job, return_hydra_config=True)
-    choices = cfg.hydra.runtime.choices
-    with open_dict(cfg):
-        del cfg["hydra"]
+    parsed = OverridesParser.create().parse_overrides(list(job))
+    replay = [o for o in parsed if _plain(o) and o.get_key_element() in replayed]
+    rest = tuple(o.input_line for o in parsed if o not in replay)
+    if rest not in cache:
+        cfg = compose(config_name, overrides=list(rest), return_hydra_config=True)
+        choices = cfg.hydra.runtime.choices
+        with open_dict(cfg):
+            del cfg["hydra"]
+        cache[rest] = (cfg, choices)
+    cfg, choices = cache[rest]
+    cfg = copy.deepcopy(cfg)
+    for override in replay:
+        OmegaConf.update(cfg, override.get_key_element(), override.value())
+    return cfg, choices
+
+
+def _plain(override: Override) -> bool:
+    """Whether ``override`` sets one value of an existing key (no +, ++, ~, package or sweep)."""
+    return not (
+        override.is_sweep_override()
+        or override.is_add()
+        or override.is_force_add()
+        or override.is_delete()
+        or override.package is not None
+    )
+
+
+def _checked(
+    composed: tuple[DictConfig, DictConfig], job: list[str], check, multirun: bool
+) -> DictConfig:
+    """Job ``job``, composed as (config, choices), checked; its config. An error names the
+    job when there are several."""
+    cfg, choices = composed
     where = f" (job {' '.join(job)})" if multirun and job else ""
     try:
         check(cfg, choices)

@@ -156,17 +156,30 @@ def _seeds(cfg: DictConfig) -> range:
     return range(start, min(start + chunk, offset + seeds))
 
 
-def check(cfg: DictConfig, scenario: str) -> None:
+def check(cfg: DictConfig, scenario: str, built: set[str] | None = None) -> None:
     """Raise ``ConfigError`` now for what would make the job fail at its start: seeds, the
-    scenario and its overrides (one trial layout is drawn), the robot, sonar and agent."""
+    scenario and its overrides (one trial layout is drawn), the robot, sonar and agent.
+
+    ``built`` holds the settings of the dry builds already made by this check (and gets this
+    job's): an environment or controller built from the same settings is not built again, so
+    that a sweep's chunks of one condition, or conditions sharing an agent, cost one build."""
     _seeds(cfg)
     correction = cfg.get("correction", "holm")
     if correction not in CORRECTIONS:
         raise ConfigError(
             f"correction={correction!r} is unknown; choose one of {sorted(CORRECTIONS)}"
         )
-    make_env(cfg, scenario).close()
-    make_controllers(cfg, 1)
+    built = set() if built is None else built
+    env_key = json.dumps(["env", env_kwargs(cfg, scenario)], sort_keys=True, default=str)
+    if env_key not in built:
+        make_env(cfg, scenario).close()
+        built.add(env_key)
+    models = OmegaConf.to_container(cfg, resolve=True)
+    agent = {key: models[key] for key in ("agent", "robot", "sonar")}
+    agent_key = json.dumps(["agent", agent], sort_keys=True, default=str)
+    if agent_key not in built:
+        make_controllers(cfg, 1)
+        built.add(agent_key)
 
 
 def condition(env) -> dict[str, Any]:

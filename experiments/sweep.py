@@ -20,6 +20,7 @@ Ctrl-C (with the command that resumes the sweep).
 
 from __future__ import annotations
 
+import functools
 import logging
 import os
 import socket
@@ -42,6 +43,10 @@ cli.register_resolvers()
 MAIN_PID = "SUR_SWEEP_MAIN"
 """Environment variable ``<host>:<pid>`` of the sweep's main process, set by ``launch`` and so
 inherited by every worker process it starts on this machine."""
+
+REPLAYED = ("part",)
+"""Keys in which a sweep's jobs may differ and still share one composed config (a chunk of a
+condition's seeds): ``preflight`` sets them on a copy instead of composing each job again."""
 
 WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
@@ -97,9 +102,10 @@ def alive(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
 
 
-def check(cfg: DictConfig, choices: DictConfig) -> None:
-    """What ``preflight`` runs for each job: ``job.check``, a dry build of its env."""
-    job.check(cfg, choices.scenario)
+def check(cfg: DictConfig, choices: DictConfig, built: set[str] | None = None) -> None:
+    """What ``preflight`` runs for each job: ``job.check``, a dry build of its env and agent
+    (each distinct one once, given the set ``built`` shared by the sweep's jobs)."""
+    job.check(cfg, choices.scenario, built)
 
 
 def check_reference(plan: cli.Plan, argv: list[str]) -> None:
@@ -132,7 +138,7 @@ def launch(config_name: str, argv: list[str]) -> int:
     multirun into the folder the checks fixed, and return the exit status: 1 if some job
     failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
     argv = chunked(config_name, argv)
-    plan = cli.preflight(config_name, argv, check)
+    plan = cli.preflight(config_name, argv, functools.partial(check, built=set()), REPLAYED)
     if plan is not None:
         check_reference(plan, argv)
         os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"
