@@ -52,6 +52,7 @@ class GuidanceController(Controller):
     ):
         params = robot_from(robot)
         self.pilot = Pilot(params, **pilot)
+        self.top_speed_m_s = params.top_speed_m_s
         self.hull_radius_m = params.radius_m
         self.max_range = sonar_from(sonar).max_range_m
         self.ignore_beyond_target = ignore_beyond_target

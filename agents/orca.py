@@ -51,7 +51,6 @@ class OrcaController(GuidanceController):
         except ImportError:
             raise ConfigError("agent=orca needs the orca extra: pip install -e '.[orca]'") from None
         self.mount_rad = np.radians(sonar_from(sonar).mount_deg)
-        self.top_speed = float(self.pilot.constants[7])
         self.horizon_s, self.obstacle_horizon_s = time_horizon_s, obstacle_time_horizon_s
         self.neighbor_m, self.max_neighbors = neighbor_distance_m, int(max_neighbors)
         self.margin_m, self.echo_m, self.cruise_speed = margin_m, echo_size_m, cruise_speed
@@ -82,7 +81,7 @@ class OrcaController(GuidanceController):
         for k, (c, v) in enumerate(zip(controllers, velocities, strict=True)):
             psi = float(scene.robot_poses[c.index, 2])
             theta[k] = math.remainder(math.atan2(v[1], v[0]) - psi, math.tau)
-            speed[k] = math.hypot(v[0], v[1]) / first.top_speed
+            speed[k] = math.hypot(v[0], v[1]) / first.top_speed_m_s
         return first.pilot.command_many(theta, speed, observations)
 
     def orca_velocities(self, scene, controllers, observations: np.ndarray) -> list[tuple]:
@@ -97,7 +96,7 @@ class OrcaController(GuidanceController):
             self.horizon_s,
             self.obstacle_horizon_s,
             float(scene.robot_radius_m[0]) + self.margin_m,
-            self.top_speed,
+            self.top_speed_m_s,
         )
         for i in range(n):
             x, y, _ = scene.robot_poses[i]
@@ -131,7 +130,7 @@ class OrcaController(GuidanceController):
         distance = math.hypot(dx, dy)
         if distance == 0.0:
             return (0.0, 0.0)
-        speed = self.cruise_speed * self.top_speed
+        speed = self.cruise_speed * self.top_speed_m_s
         return (float(speed * dx / distance), float(speed * dy / distance))
 
     def _echoes(self, scene, obs: np.ndarray) -> list[list[tuple[float, float]]]:

@@ -82,7 +82,7 @@ def test_a_lone_robot_flies_straight_at_its_target():
     (c,) = controllers(view, 1)
     ((vx, vy),) = c.orca_velocities(view, [c], no_echo(1))
     assert math.atan2(vy, vx) == pytest.approx(math.pi / 4, abs=1e-6)
-    assert math.hypot(vx, vy) == pytest.approx(c.top_speed, rel=1e-6)  # nothing in the way
+    assert math.hypot(vx, vy) == pytest.approx(c.top_speed_m_s, rel=1e-6)  # nothing in the way
 
 
 def test_each_echo_becomes_a_square_behind_the_reflecting_surface():
