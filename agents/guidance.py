@@ -77,7 +77,7 @@ class GuidanceController(Controller):
         """True when ``other`` senses and flies exactly like this controller."""
         return (
             type(other) is type(self)
-            and np.array_equal(other.pilot.constants, self.pilot.constants)
+            and other.pilot.constants == self.pilot.constants
             and (other.max_range, other.ignore_beyond_target)
             == (self.max_range, self.ignore_beyond_target)
         )

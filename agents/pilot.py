@@ -11,6 +11,8 @@ target of 5 cm tolerance. One compiled kernel serves one robot and a batch alike
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
@@ -18,19 +20,34 @@ from sandbox import contract
 from sandbox.params import RobotParams
 
 
+class Constants(NamedTuple):
+    """The pilot's gains and the robot's limits, in SI units, as the kernel reads them."""
+
+    gain: float  # heading gain (1/s): yaw rate asked per radian of heading change
+    top_rate: float  # the jets' top yaw rate (rad/s)
+    yaw_lin: float  # linear yaw damping N_r (N m s)
+    yaw_quad: float  # quadratic yaw damping (N m s^2)
+    yaw_fb: float  # yaw-rate loop gain, inertia over its time constant (N m s)
+    slow_radius: float  # distance to the target where the speed ramp starts (m)
+    min_speed: float  # the ramp's floor, fraction of the asked speed
+    top_speed: float  # the robot's top speed (m/s)
+    lin: float  # linear surge damping (N s/m)
+    quad: float  # quadratic surge damping (N s^2/m^2)
+    surge_fb: float  # surge loop gain, mass over its time constant (N s/m)
+    max_surge: float  # the jets' largest surge force (N)
+    max_yaw: float  # the jets' largest yaw moment (N m)
+
+
 @njit(cache=True)
 def _fly(theta, speed_fraction, u, r, distance, k):
-    """(surge, yaw) fractions for one robot; ``k`` holds the pilot's constants."""
-    gain, top_rate, yaw_lin, yaw_quad, yaw_fb = k[0], k[1], k[2], k[3], k[4]
-    slow_radius, min_speed, top_speed, lin, quad = k[5], k[6], k[7], k[8], k[9]
-    surge_fb, max_surge, max_yaw = k[10], k[11], k[12]
-    rate = min(max(gain * theta, -top_rate), top_rate)
-    yaw = rate * (yaw_lin + yaw_quad * abs(rate)) + yaw_fb * (rate - r)
-    if distance < slow_radius:
-        speed_fraction *= max(min_speed, distance / slow_radius)
-    speed = speed_fraction * top_speed
-    surge = speed * (lin + quad * abs(speed)) + surge_fb * (speed - u)
-    return min(max(surge / max_surge, -1.0), 1.0), min(max(yaw / max_yaw, -1.0), 1.0)
+    """(surge, yaw) fractions for one robot; ``k`` holds the pilot's ``Constants``."""
+    rate = min(max(k.gain * theta, -k.top_rate), k.top_rate)
+    yaw = rate * (k.yaw_lin + k.yaw_quad * abs(rate)) + k.yaw_fb * (rate - r)
+    if distance < k.slow_radius:
+        speed_fraction *= max(k.min_speed, distance / k.slow_radius)
+    speed = speed_fraction * k.top_speed
+    surge = speed * (k.lin + k.quad * abs(speed)) + k.surge_fb * (speed - u)
+    return min(max(surge / k.max_surge, -1.0), 1.0), min(max(yaw / k.max_yaw, -1.0), 1.0)
 
 
 U, R, DISTANCE = contract.U, contract.R, contract.DISTANCE  # compile-time constants for numba
@@ -57,24 +74,22 @@ class Pilot:
         slow_radius_m: float,
         min_speed_fraction: float,
     ):
-        self.gain = heading_gain_per_s
-        self.constants = np.array(
-            [
-                heading_gain_per_s,
-                robot.top_yaw_rate_rad_s,
-                robot.yaw_damping_nms,
-                robot.quadratic_yaw_damping_nms2,
-                robot.yaw_inertia_kgm2 / yaw_time_constant_s,
-                slow_radius_m,
-                min_speed_fraction,
-                robot.top_speed_m_s,
-                robot.linear_damping_ns_per_m,
-                robot.quadratic_damping_ns2_per_m2,
-                robot.surge_mass_kg / surge_time_constant_s,
-                robot.max_surge_n,
-                robot.max_yaw_nm,
-            ]
+        constants = Constants(
+            gain=heading_gain_per_s,
+            top_rate=robot.top_yaw_rate_rad_s,
+            yaw_lin=robot.yaw_damping_nms,
+            yaw_quad=robot.quadratic_yaw_damping_nms2,
+            yaw_fb=robot.yaw_inertia_kgm2 / yaw_time_constant_s,
+            slow_radius=slow_radius_m,
+            min_speed=min_speed_fraction,
+            top_speed=robot.top_speed_m_s,
+            lin=robot.linear_damping_ns_per_m,
+            quad=robot.quadratic_damping_ns2_per_m2,
+            surge_fb=robot.surge_mass_kg / surge_time_constant_s,
+            max_surge=robot.max_surge_n,
+            max_yaw=robot.max_yaw_nm,
         )
+        self.constants = Constants(*map(float, constants))  # one numba type for every pilot
 
     def command(self, theta_rad: float, speed_fraction: float, obs: np.ndarray) -> np.ndarray:
         """Action (surge, yaw fractions) that turns by ``theta_rad`` at ``speed_fraction``."""

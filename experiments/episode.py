@@ -25,7 +25,7 @@ from experiments.metrics import Trajectory, episode_metrics, pass_side
 
 
 @dataclasses.dataclass
-class Scene:
+class Geometry:
     """The episode's geometry, for drawing it: tank (xmin, ymin, xmax, ymax), circles (k, 3:
     x, y, r), box corners (k, 4, 2), starts and targets (n, 2), mover tracks (m, T, 2), m."""
 
@@ -44,12 +44,12 @@ class Episode:
 
     rows: list[dict[str, Any]]
     trajectories: list[Trajectory]
-    scene: Scene
+    scene: Geometry
 
 
-def _scene(layout, mover_tracks: np.ndarray) -> Scene:
+def _geometry(layout, mover_tracks: np.ndarray) -> Geometry:
     """The episode's geometry from the env's ``layout()`` and the movers' tracks."""
-    return Scene(
+    return Geometry(
         bounds=np.array(layout.bounds, dtype=float),
         circles=np.array(layout.circles),
         boxes=np.array(layout.boxes),
@@ -61,7 +61,7 @@ def _scene(layout, mover_tracks: np.ndarray) -> Scene:
 
 
 def obstacle_tracks(
-    scene: Scene, samples: list[list[tuple]], robot: int, hull_radius_m: float
+    scene: Geometry, samples: list[list[tuple]], robot: int, hull_radius_m: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Centres (K, T, 2) and radii (K,) of everything robot ``robot`` could meet, per step:
     static circles, boxes (their circumscribed circle), movers and the other robots (each
@@ -135,7 +135,7 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
         if frames is not None:
             frames.append(env.render())
 
-    scene = _scene(layout, np.stack(movers, axis=1))
+    scene = _geometry(layout, np.stack(movers, axis=1))
     hull = layout.robot_radius_m
     rows, trajectories = [], []
     for i, agent in enumerate(agents):
@@ -172,7 +172,7 @@ def save_episodes(path: Path, keys: Sequence[str], episodes: Sequence[Episode]) 
     ``"fuzzy/3"``) holds arrays ``<key>/scene/<field>`` and ``<key>/<robot>/<field>``."""
     arrays = {}
     for key, episode in zip(keys, episodes, strict=True):
-        for field in dataclasses.fields(Scene):
+        for field in dataclasses.fields(Geometry):
             arrays[f"{key}/scene/{field.name}"] = getattr(episode.scene, field.name)
         for robot, traj in enumerate(episode.trajectories):
             for field in dataclasses.fields(Trajectory):
@@ -181,16 +181,16 @@ def save_episodes(path: Path, keys: Sequence[str], episodes: Sequence[Episode]) 
         np.savez_compressed(f, **arrays)
 
 
-def load_episodes(path: Path) -> dict[str, tuple[Scene, list[Trajectory]]]:
+def load_episodes(path: Path) -> dict[str, tuple[Geometry, list[Trajectory]]]:
     """Read back what ``save_episodes`` wrote: key -> (scene, trajectories by robot)."""
-    out: dict[str, tuple[Scene, list[Trajectory]]] = {}
+    out: dict[str, tuple[Geometry, list[Trajectory]]] = {}
     with np.load(path) as data:
         groups: dict[str, dict[str, dict[str, np.ndarray]]] = {}
         for name in data.files:
             key, part, field = name.rsplit("/", 2)
             groups.setdefault(key, {}).setdefault(part, {})[field] = data[name]
     for key, parts in groups.items():
-        scene = Scene(**parts.pop("scene"))
+        scene = Geometry(**parts.pop("scene"))
         robots = sorted(parts, key=int)
         out[key] = (scene, [Trajectory(**parts[r]) for r in robots])
     return out

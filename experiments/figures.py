@@ -33,7 +33,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from experiments.episode import Scene
+from experiments.episode import Geometry
 from experiments.figure_style import (
     PAGE_WIDTH_IN,
     STYLE,
@@ -296,7 +296,7 @@ def make_figures(
     folder: Path,
     episodes: pd.DataFrame,
     summary: pd.DataFrame,
-    scenes_and_trajectories: dict[str, tuple[Scene, list[Trajectory]]],
+    scenes_and_trajectories: dict[str, tuple[Geometry, list[Trajectory]]],
 ) -> list[Path]:
     """Write the sweep's figures into ``folder/figures/`` as PNG and PDF; the paths written.
 

@@ -12,7 +12,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle
 
-from experiments.episode import Scene
+from experiments.episode import Geometry
 from experiments.figure_style import (
     COLUMN_WIDTH_IN,
     MOVER,
@@ -32,11 +32,11 @@ per-seed start jitter (2 cm) and mover delay do not make a new layout."""
 OVERLAY_ALPHA = 0.35  # one seed's path among all seeds of a fixed layout
 
 
-def same_layout(scenes: Sequence[Scene], tol_m: float = LAYOUT_TOLERANCE_M) -> bool:
+def same_layout(scenes: Sequence[Geometry], tol_m: float = LAYOUT_TOLERANCE_M) -> bool:
     """Whether all ``scenes`` have one layout: tank, obstacles, starts, targets and the movers'
     first positions agree within ``tol_m`` (mover timing is free)."""
 
-    def geometry(scene: Scene) -> list[np.ndarray]:
+    def geometry(scene: Geometry) -> list[np.ndarray]:
         return [
             scene.bounds,
             scene.circles,
@@ -106,7 +106,7 @@ def _draw_mover(ax: Axes, track: np.ndarray, radius_m: float) -> None:
         )
 
 
-def _draw_scene(ax: Axes, scene: Scene) -> None:
+def _draw_scene(ax: Axes, scene: Geometry) -> None:
     """Tank outline, obstacles, movers (dashed track, hull at its start), starts and targets."""
     xmin, ymin, xmax, ymax = scene.bounds
     ax.add_patch(Rectangle((xmin, ymin), xmax - xmin, ymax - ymin, fill=False, lw=1.5, ec=TANK))

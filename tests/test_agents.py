@@ -104,7 +104,7 @@ def test_pilot_holds_the_commanded_speed_and_yaw_rate_on_the_robot_model():
     theta = 0.2  # a held heading error asks for gain x theta rad/s
     for _ in range(30):
         obs, *_ = env.step({"sur_0": pilot.command(theta, 0.6, obs["sur_0"])})
-    assert obs["sur_0"][contract.R] == pytest.approx(pilot.gain * theta, rel=0.02)
+    assert obs["sur_0"][contract.R] == pytest.approx(pilot.constants.gain * theta, rel=0.02)
 
 
 def test_unknown_agents_and_targets_give_one_line_errors():

@@ -236,7 +236,7 @@ def test_every_agent_builds_from_a_composed_condition(agent):
         cfg = compose("job", overrides=[f"agent={agent}", "robot.jet_thrust_n=0.2"])
     (controller,) = job.make_controllers(cfg, 1)
     if hasattr(controller, "pilot"):  # tuned on the condition's robot, not the default one
-        assert controller.pilot.constants[-2] == pytest.approx(4 * 0.2)
+        assert controller.pilot.constants.max_surge == pytest.approx(4 * 0.2)
 
 
 @pytest.mark.slow

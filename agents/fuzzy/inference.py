@@ -49,6 +49,7 @@ from agents.fuzzy.rulebase import (
     THETA_HI,
     THETA_IF_NONE,
     THETA_LO,
+    Kernel,
     RuleBase,
 )
 
@@ -181,24 +182,24 @@ def pick_side(d_left_cm: float, d_right_cm: float, alpha_deg: float, tie_by_targ
 
 @njit(cache=True)
 def infer_paper(
-    d_left_cm: float, d_right_cm: float, alpha_deg: float, kernel: tuple
+    d_left_cm: float, d_right_cm: float, alpha_deg: float, kernel: Kernel
 ) -> tuple[float, float]:
     """(theta_deg, S_a) for one robot in the paper's convention; ``kernel`` = RuleBase.kernel."""
-    all_rules, d_sets, a_sets, t_sets, s_sets, consequents, t_breaks, s_breaks, b, tie = kernel
-    mu_alpha = _fuzzify(clip(alpha_deg, b[ALPHA_LO], b[ALPHA_HI]), a_sets)
-    theta_cut = np.zeros(t_sets.shape[0])
-    step_cut = np.zeros(s_sets.shape[0])
-    if all_rules:
-        mu_left = _fuzzify(clip(d_left_cm, b[D_LO], b[D_HI]), d_sets)
-        mu_right = _fuzzify(clip(d_right_cm, b[D_LO], b[D_HI]), d_sets)
+    b, consequents = kernel.bounds, kernel.consequents
+    mu_alpha = _fuzzify(clip(alpha_deg, b[ALPHA_LO], b[ALPHA_HI]), kernel.alpha_sets)
+    theta_cut = np.zeros(kernel.theta_sets.shape[0])
+    step_cut = np.zeros(kernel.step_sets.shape[0])
+    if kernel.all_rules:
+        mu_left = _fuzzify(clip(d_left_cm, b[D_LO], b[D_HI]), kernel.d_sets)
+        mu_right = _fuzzify(clip(d_right_cm, b[D_LO], b[D_HI]), kernel.d_sets)
         _fire(consequents[0], mu_left, mu_alpha, theta_cut, step_cut)
         _fire(consequents[1], mu_right, mu_alpha, theta_cut, step_cut)
     else:
-        side = pick_side(d_left_cm, d_right_cm, alpha_deg, tie)
-        mu_d = _fuzzify(clip(min(d_left_cm, d_right_cm), b[D_LO], b[D_HI]), d_sets)
+        side = pick_side(d_left_cm, d_right_cm, alpha_deg, kernel.tie_to_target)
+        mu_d = _fuzzify(clip(min(d_left_cm, d_right_cm), b[D_LO], b[D_HI]), kernel.d_sets)
         _fire(consequents[side], mu_d, mu_alpha, theta_cut, step_cut)
-    theta = centroid(t_sets, theta_cut, t_breaks, b[THETA_IF_NONE])
-    step = centroid(s_sets, step_cut, s_breaks, b[STEP_IF_NONE])
+    theta = centroid(kernel.theta_sets, theta_cut, kernel.theta_breaks, b[THETA_IF_NONE])
+    step = centroid(kernel.step_sets, step_cut, kernel.step_breaks, b[STEP_IF_NONE])
     return clip(theta, b[THETA_LO], b[THETA_HI]), clip(step, b[STEP_LO], b[STEP_HI])
 
 

@@ -27,7 +27,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 from importlib import resources
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import yaml
@@ -43,6 +43,21 @@ OUTPUTS = ("theta_deg", "step")
 # Layout of RuleBase.bounds: the universes and the outputs used when no rule fires.
 D_LO, D_HI, ALPHA_LO, ALPHA_HI, THETA_LO, THETA_HI, STEP_LO, STEP_HI = range(8)
 THETA_IF_NONE, STEP_IF_NONE = 8, 9
+
+
+class Kernel(NamedTuple):
+    """A rule base as the compiled kernel reads it: ``RuleBase``'s arrays and two flags."""
+
+    all_rules: bool  # combine == "all_rules"
+    d_sets: np.ndarray
+    alpha_sets: np.ndarray
+    theta_sets: np.ndarray
+    step_sets: np.ndarray
+    consequents: np.ndarray
+    theta_breaks: np.ndarray
+    step_breaks: np.ndarray
+    bounds: np.ndarray  # indexed by D_LO ... STEP_IF_NONE
+    tie_to_target: bool  # tie == "target"
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -73,19 +88,19 @@ class RuleBase:
     bounds: np.ndarray
 
     @functools.cached_property
-    def kernel(self) -> tuple:
-        """The arrays as the one tuple argument of the compiled kernel (built once)."""
-        return (
-            self.combine == "all_rules",
-            self.d_sets_cm,
-            self.alpha_sets_deg,
-            self.theta_sets_deg,
-            self.step_sets,
-            self.consequents,
-            self.theta_breaks_deg,
-            self.step_breaks,
-            self.bounds,
-            self.tie == "target",
+    def kernel(self) -> Kernel:
+        """The arrays as the one argument of the compiled kernel (built once)."""
+        return Kernel(
+            all_rules=self.combine == "all_rules",
+            d_sets=self.d_sets_cm,
+            alpha_sets=self.alpha_sets_deg,
+            theta_sets=self.theta_sets_deg,
+            step_sets=self.step_sets,
+            consequents=self.consequents,
+            theta_breaks=self.theta_breaks_deg,
+            step_breaks=self.step_breaks,
+            bounds=self.bounds,
+            tie_to_target=self.tie == "target",
         )
 
     @classmethod
