@@ -218,10 +218,9 @@ class World:
         self._sync()
 
     def _force_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
-        states = self._states
-        k = self.hydro.constants
-        forcing_all(states.read(), states.columns, surge, yaw, k, states.forces, self.energy_j)
-        states.write_forces()
+        s = self._states
+        forcing_all(s.read(), s.columns, surge, yaw, self.hydro.constants, s.forces, self.energy_j)
+        s.write_forces()
 
     def _force_python(self, surge: list[float], yaw: list[float]) -> None:
         forcing, dt, energy = self.hydro.forcing, self.dt, self.energy_j
@@ -239,8 +238,8 @@ class World:
         read, or body by body on the Python path, which is faster for a robot or two."""
         n, m = len(self.bodies), len(self.movers)
         if self.forcing == "batched":
-            records = self._states.read()
-            return records[:n, self._columns], records[n : n + m, self._columns[:2]]
+            states = self._states.read()[: n + m, self._columns]
+            return states[:n], states[n:, :2]
         rows = [(*b.position, b.angle, *b.velocity, b.angular_velocity) for b in self.bodies]
         movers = [tuple(b.position) for b in self.movers]
         return np.array(rows).reshape(n, 6), np.array(movers).reshape(m, 2)
