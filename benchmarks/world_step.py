@@ -31,8 +31,11 @@ ROBOTS = (1, 4, 16, 64, 128)
 OBSTACLES = (0, 30, 200)
 
 
-def build(n_robots: int, n_obstacles: int = 30, forcing: str = "auto", seed: int = 0) -> World:
-    """The benchmark world described in the module docstring, the same for every ``forcing``."""
+def build(
+    n_robots: int, n_obstacles: int = 30, forcing: str | None = "auto", seed: int = 0
+) -> World:
+    """The benchmark world described in the module docstring, the same for every ``forcing``
+    (None: the World's own default, for a revision that predates the option)."""
     cols = math.ceil(math.sqrt(n_robots))
     rows = math.ceil(n_robots / cols)
     bounds = (0.0, 0.0, float(max(cols, 6)), float(max(rows, 5)))
@@ -46,7 +49,8 @@ def build(n_robots: int, n_obstacles: int = 30, forcing: str = "auto", seed: int
     field = random_field(spec, bounds, pairs, rng, 0.155)
     mover = MoverSpec((0.3, 0.3), make_script("line", 0.2, heading_deg=40), 0.155)
     world = WorldSpec(bounds, robots, field, [mover])
-    return World(world, robot_params(), sonar_params(), seed, forcing=forcing)
+    options = {} if forcing is None else {"forcing": forcing}
+    return World(world, robot_params(), sonar_params(), seed, **options)
 
 
 def rate(fn, seconds: float = 1.5) -> float:
