@@ -130,6 +130,29 @@ def _fan_box(ox, oy, lo, hi, length):
 
 
 @njit(cache=True)
+def _fan(ox, oy, dx, dy, circles, near_c, nc, segments, near_s, ns, max_range, cos_min, best):
+    """Nearest echo of a fan of unit rays (``dx``, ``dy``) from (ox, oy) at the listed shapes,
+    capped at max_range. Shape by shape, each against every ray (``best`` holds each ray's
+    nearest so far): the inner loop over rays is short and branch-light, which the compiler
+    turns into much faster code than ray by ray over the shapes."""
+    best[:] = max_range
+    for q in range(nc):
+        k = near_c[q]
+        cx, cy, r = circles[k, 0], circles[k, 1], circles[k, 2]
+        for m in range(dx.shape[0]):
+            best[m] = min(best[m], _ray_circle(ox, oy, dx[m], dy[m], cx, cy, r, cos_min))
+    for q in range(ns):
+        k = near_s[q]
+        ax, ay, bx, by = segments[k, 0], segments[k, 1], segments[k, 2], segments[k, 3]
+        for m in range(dx.shape[0]):
+            best[m] = min(best[m], _ray_segment(ox, oy, dx[m], dy[m], ax, ay, bx, by, cos_min))
+    nearest = max_range
+    for m in range(dx.shape[0]):
+        nearest = min(nearest, best[m])
+    return nearest
+
+
+@njit(cache=True)
 def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos_min):
     """Nearest echo per beam: an (n_robots, n_beams) array of ranges from the hull ring.
 
@@ -148,6 +171,11 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
     for o in offsets:
         widest_cw, widest_ccw = min(widest_cw, o), max(widest_ccw, o)
     reach = hull_radius + max_range + CULL_SLACK_M
+    dx, dy, best = (
+        np.empty(offsets.shape[0]),
+        np.empty(offsets.shape[0]),
+        np.empty(offsets.shape[0]),
+    )
     for i in range(poses.shape[0]):
         x, y, psi = poses[i, 0], poses[i, 1], poses[i, 2]
         xlo, ylo, xhi, yhi = x - reach, y - reach, x + reach, y + reach
@@ -161,24 +189,14 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
             bc, bs = _in_box(
                 xlo, ylo, xhi, yhi, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s
             )
-            best = max_range
-            for m in range(offsets.shape[0] if bc + bs else 0):  # no shape in the fan: no echo
-                d = _first_hit(
-                    ox,
-                    oy,
-                    math.cos(a + offsets[m]),
-                    math.sin(a + offsets[m]),
-                    circles,
-                    beam_c,
-                    bc,
-                    segments,
-                    beam_s,
-                    bs,
-                    max_range,
-                    cos_min,
-                )
-                best = min(best, d)
-            out[i, j] = best
+            if bc + bs == 0:  # no shape in the fan: no echo
+                out[i, j] = max_range
+                continue
+            for m in range(offsets.shape[0]):
+                dx[m], dy[m] = math.cos(a + offsets[m]), math.sin(a + offsets[m])
+            out[i, j] = _fan(
+                ox, oy, dx, dy, circles, beam_c, bc, segments, beam_s, bs, max_range, cos_min, best
+            )
     return out
 
 
