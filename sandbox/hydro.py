@@ -31,7 +31,7 @@ from numba import njit
 from sandbox.params import RobotParams
 
 # Indices of Hydrodynamics.constants, the packed parameters the kernel reads.
-DT, MASS, INERTIA, LIN, QUAD, YAW_LIN, YAW_QUAD, CX, CY, DECAY, YAW_DECAY = range(11)
+DT, MASS, INERTIA, LIN, QUAD, YAW_LIN, YAW_QUAD, CX, CY, DECAY, YAW_DECAY, MAX_X, MAX_N = range(13)
 # Indices of the column map handed to the kernel: where each state value sits in a body record.
 COL_X, COL_Y, COL_PSI, COL_VX, COL_VY, COL_R = range(6)
 
@@ -50,12 +50,13 @@ class Hydrodynamics:
         self.cx, self.cy = current_m_s
         self._decay = math.exp(-dt_s * self.lin / self.mass)
         self._yaw_decay = math.exp(-dt_s * self.yaw_lin / self.inertia)
-        constants = [0.0] * 11
+        constants = [0.0] * 13
         constants[DT], constants[MASS], constants[INERTIA] = dt_s, self.mass, self.inertia
         constants[LIN], constants[QUAD] = self.lin, self.quad
         constants[YAW_LIN], constants[YAW_QUAD] = self.yaw_lin, self.yaw_quad
         constants[CX], constants[CY] = self.cx, self.cy
         constants[DECAY], constants[YAW_DECAY] = self._decay, self._yaw_decay
+        constants[MAX_X], constants[MAX_N] = robot.max_surge_n, robot.max_yaw_nm
         self.constants = np.array(constants)
 
     def forcing(
@@ -94,14 +95,16 @@ def forcing_all(records, columns, surge_n, yaw_nm, k, out, energy_j):
     ``records`` (one row per body, robots first) hold the bodies' state at the columns named by
     ``columns`` (``COL_*``); ``k`` is ``Hydrodynamics.constants``. Row i of ``out`` receives
     robot i's force x, y (N) and torque (N m); rows past the robots are left alone. The jets'
-    work over the sub-step is added to ``energy_j``.
+    work over the sub-step is added to ``energy_j``. The commands are first saturated at the
+    jets' limits, as ``World.step`` saturates them robot by robot for ``forcing``.
     """
     dt, mass, inertia = k[DT], k[MASS], k[INERTIA]
     cx, cy = k[CX], k[CY]
     for i in range(surge_n.shape[0]):
         vx, vy = records[i, columns[COL_VX]], records[i, columns[COL_VY]]
         angle, r = records[i, columns[COL_PSI]], records[i, columns[COL_R]]
-        surge, yaw = surge_n[i], yaw_nm[i]
+        surge = min(max(surge_n[i], -k[MAX_X]), k[MAX_X])
+        yaw = min(max(yaw_nm[i], -k[MAX_N]), k[MAX_N])
         rx, ry = vx - cx, vy - cy
         c, s = math.cos(angle), math.sin(angle)
         damp, decay = k[LIN], k[DECAY]

@@ -199,13 +199,12 @@ class World:
         n = len(self.bodies)
         if len(surge_n) != n or len(yaw_nm) != n:
             raise ValueError(f"need {n} surge and yaw commands, got {len(surge_n)}, {len(yaw_nm)}")
-        xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
-        if self.forcing == "batched":  # the same saturated values, as arrays
+        if self.forcing == "batched":  # the kernel saturates them as below
             force = self._force_batched
-            surge = np.minimum(np.maximum(np.asarray(surge_n, dtype=float), -xmax), xmax)
-            yaw = np.minimum(np.maximum(np.asarray(yaw_nm, dtype=float), -nmax), nmax)
+            surge, yaw = np.asarray(surge_n, dtype=float), np.asarray(yaw_nm, dtype=float)
         else:
             force = self._force_python
+            xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
             surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
             yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
         for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):

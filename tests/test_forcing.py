@@ -36,9 +36,12 @@ def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
     out, energy = np.zeros((n, 3)), np.zeros(n)
     columns = np.arange(6)  # these records are already in COL_* order
     hydro.forcing_all(states, columns, surge, yaw, model.constants, out, energy)
+    xmax, nmax = model.constants[hydro.MAX_X], model.constants[hydro.MAX_N]
+    assert (abs(surge) > xmax).any() and (abs(yaw) > nmax).any()  # some commands saturate
     for i in range(n):
         _, _, psi, vx, vy, r = states[i]
-        fx, fy, torque, power = model.forcing(vx, vy, psi, r, surge[i], yaw[i])
+        jets = min(max(surge[i], -xmax), xmax), min(max(yaw[i], -nmax), nmax)
+        fx, fy, torque, power = model.forcing(vx, vy, psi, r, *jets)
         assert (out[i, 0], out[i, 1], out[i, 2]) == (fx, fy, torque)
         assert energy[i] == power * model.dt
 
