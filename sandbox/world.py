@@ -200,37 +200,42 @@ class World:
         if len(surge_n) != n or len(yaw_nm) != n:
             raise ValueError(f"need {n} surge and yaw commands, got {len(surge_n)}, {len(yaw_nm)}")
         if self.forcing == "batched":  # the kernel saturates them as below
-            force = self._force_batched
+            run = self._run_batched
             surge, yaw = np.asarray(surge_n, dtype=float), np.asarray(yaw_nm, dtype=float)
         else:
-            force = self._force_python
+            run = self._run_python
             xmax, nmax = self.robot.max_surge_n, self.robot.max_yaw_nm
             surge = [min(max(float(x), -xmax), xmax) for x in surge_n]
             yaw = [min(max(float(n), -nmax), nmax) for n in yaw_nm]
         for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):
             x, y = body.position
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
-        for _ in range(self.substeps):
-            force(surge, yaw)
-            self._ticks += 1
-            self.space.step(self.dt)
+        run(surge, yaw)
         self._sync()
 
-    def _force_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
-        s = self._states
-        forcing_all(s.read(), s.columns, surge, yaw, self.hydro.constants, s.forces, self.energy_j)
-        s.write_forces()
+    def _run_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
+        """The physics sub-steps, every robot's forcing in one kernel call each."""
+        s, k, energy, dt = self._states, self.hydro.constants, self.energy_j, self.dt
+        for _ in range(self.substeps):
+            forcing_all(s.read(), s.columns, surge, yaw, k, s.forces, energy)
+            s.write_forces()
+            self._ticks += 1
+            self.space.step(dt)
 
-    def _force_python(self, surge: list[float], yaw: list[float]) -> None:
+    def _run_python(self, surge: list[float], yaw: list[float]) -> None:
+        """The physics sub-steps, robot by robot (the reference)."""
         forcing, dt, energy = self.hydro.forcing, self.dt, self.energy_j
-        for i, body in enumerate(self.bodies):
-            vx, vy = body.velocity
-            fx, fy, torque, power = forcing(
-                vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
-            )
-            _set_force(body, (fx, fy))
-            _set_torque(body, torque)
-            energy[i] += power * dt
+        for _ in range(self.substeps):
+            for i, body in enumerate(self.bodies):
+                vx, vy = body.velocity
+                fx, fy, torque, power = forcing(
+                    vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
+                )
+                _set_force(body, (fx, fy))
+                _set_torque(body, torque)
+                energy[i] += power * dt
+            self._ticks += 1
+            self.space.step(dt)
 
     def _read_states(self) -> tuple[np.ndarray, np.ndarray]:
         """Robots' (x, y, psi, vx, vy, r), (n, 6), and movers' (x, y), (m, 2): in one batched
