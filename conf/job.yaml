@@ -6,15 +6,11 @@ defaults:
   - env: default                 # episode length, stepping, arrival tolerance (conf/env)
   - robot: sur                   # the SUR's hydrodynamics and jets (conf/robot)
   - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
-  - scenario: random             # front | side | random | multi (conf/scenario)
+  - scenario: random             # front | side | front_agents | random | multi (conf/scenario)
   - agent: fuzzy                 # fuzzy | basic | apf | random | learned | orca | external
   - reading: paper               # how the paper's conflicting sentences are read (conf/reading):
                                  # paper | previous | constant | proportional | no_gate | crossing | basic_target
   - _self_
-
-env:
-  max_time_s: null               # episode time limit (s); null = the scenario's own if it has one,
-                                 # else conf/env/default.yaml's
 
 checkpoint: null                 # agent=learned: a run folder of experiments.train
 

@@ -11,7 +11,6 @@ defaults:
   - _self_
 
 env:
-  max_time_s: null               # null = the scenario's own limit
   normalize_obs: true            # observations in [-1, 1] by their physical bounds
 
 name: train                      # results/<name>/<timestamp>_<pid>/

@@ -76,7 +76,7 @@ class SURParallelEnv(ParallelEnv):
     1. Termination: the robot's centre is within ``arrival_tolerance_m`` of its target, or, with
        ``terminate_on_collision=True``, it touched anything.
     2. Truncation: ``max_time_s`` of simulated time have passed (``max_cycles`` steps if given);
-       the default is the scenario's own ``max_time_s`` if it has one, else the env default.
+       the default is the scenario's own ``max_time_s`` (every ``conf/scenario`` file has one).
     A finished robot leaves ``agents`` but stays in the water, parked with its jets off, so it is
     still an obstacle to the others.
 
@@ -138,8 +138,8 @@ class SURParallelEnv(ParallelEnv):
             target=target,
             start=start,
         )
-        if "max_time_s" not in episode and "max_time_s" in self.scenario:
-            episode["max_time_s"] = self.scenario["max_time_s"]  # the arena's own limit
+        if episode.get("max_time_s") is None:  # not given or null: the arena's own limit
+            episode["max_time_s"] = self.scenario.get("max_time_s")
         settings = episode_settings(**episode)
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ConfigError(

@@ -8,6 +8,15 @@ what kind of value it takes and the range it must lie in; ``validate`` applies e
 dataclass when it is made, so a value of the wrong type, a NaN, an infinity or an out-of-range
 number stops with a one-line ``ConfigError`` and never reaches pymunk. numpy scalars are
 accepted wherever a Python number is.
+
+Hydra composes the tree for the entry points and hands the sandbox whole configs, taken as
+they are (``complete``); ``load_yaml`` composes one file the same way for the Python API
+(``parallel_env(scenario="front")``, ``agents.make("fuzzy")``), and a test holds the two
+equal. The rules are dataclass field metadata rather than OmegaConf structured configs on
+purpose: a structured config coerces a value before any check sees it (the string ``no``
+becomes False, ``nan`` and ``inf`` become floats, ``"3"`` becomes 3) and has no ranges, so it
+would let a mistyped switch through and could not name the value the user gave; a ``Rule``
+sees the value as composed, refuses a string where a number or a switch is meant, and names it.
 """
 
 from __future__ import annotations
@@ -20,7 +29,8 @@ from numbers import Integral, Real
 from typing import Any, TypeVar
 
 import numpy as np
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 T = TypeVar("T")
 
@@ -140,25 +150,58 @@ def config_names(group: str) -> list[str]:
 
 
 def load_yaml(group: str, name: str) -> dict[str, Any]:
-    """Return ``conf/<group>/<name>.yaml`` as a dict, resolving the two defaults-list forms the
-    tree uses, as Hydra would: ``- base`` (another config of the same group, merged under this
-    one) and ``- /other_group: name`` (that config, nested under the key ``other_group``)."""
+    """Return ``conf/<group>/<name>.yaml`` as a dict, composed as ``hydra.compose`` composes it
+    (``tests/test_config.py`` holds the two equal for every file of ``conf/`` this can load).
+
+    This is the sandbox's loader for use without Hydra (``parallel_env(scenario="front")``,
+    ``agents.make("fuzzy")``); under Hydra the composed values arrive whole and no file is read
+    again. It takes the defaults-list forms the tree's plain configs use, merged in list order
+    as Hydra merges them (nested dicts key by key, lists replaced; the file's own keys last, or
+    where ``_self_`` stands): ``- base`` or ``- base/name@_here_`` (a config of the same group,
+    at this level) and ``- /other_group: name`` (that config, under the key ``other_group``).
+    A file that needs Hydra itself (an ``override`` entry, a resolver only Hydra registers, a
+    key of the whole job) raises a one-line ``ConfigError`` saying so.
+    """
+    where = f"conf/{group}/{name}.yaml"
+    try:
+        return OmegaConf.to_container(_compose(group, name), resolve=True)
+    except OmegaConfBaseException as error:
+        reason = str(error).splitlines()[0]
+        raise ConfigError(f"{where} needs Hydra to compose it ({reason})") from None
+
+
+def _compose(group: str, name: str) -> DictConfig:
+    """``conf/<group>/<name>.yaml`` with its defaults list merged in, interpolations unresolved
+    (they are resolved once, on the whole, as Hydra does)."""
     if not isinstance(name, str):
         raise ConfigError(f"{group}={show(name)} must be the name of a conf/{group}/*.yaml")
     path = resources.files("conf") / group / f"{name}.yaml"
     if not path.is_file():
         choices = config_names(group)
         raise ConfigError(f"{group}={name!r} is unknown; choose one of {choices}")
-    node = OmegaConf.to_container(OmegaConf.create(path.read_text()), resolve=True)
-    merged: dict[str, Any] = {}
-    for base in node.pop("defaults", []):
-        if isinstance(base, dict):
-            ((other, choice),) = base.items()
-            merged[other.lstrip("/")] = load_yaml(other.lstrip("/"), choice)
-        elif base != "_self_":
-            merged.update(load_yaml(group, base))
-    merged.update(node)
-    return merged
+    where = f"conf/{group}/{name}.yaml"
+    node = OmegaConf.create(path.read_text())
+    defaults = list(node.pop("defaults", []))
+    if "_self_" not in defaults:
+        defaults.append("_self_")
+    folder = f"{group}/{name}".rpartition("/")[0]  # what a relative entry is relative to
+    return OmegaConf.merge(
+        *(_default(entry, folder, where) if entry != "_self_" else node for entry in defaults)
+    )
+
+
+def _default(entry: Any, folder: str, where: str) -> DictConfig:
+    """One entry of the defaults list of ``where`` (a file in ``conf/<folder>``) as the config
+    it merges in (see ``load_yaml``)."""
+    if isinstance(entry, str) and not entry.startswith(("override ", "optional ", "/")):
+        base, _, package = entry.partition("@")
+        if package in ("", "_here_") and (package or "/" not in base):
+            return _compose(folder, base)
+    elif isinstance(entry, Mapping) and len(entry) == 1:
+        ((other, choice),) = entry.items()
+        if other.startswith("/") and "@" not in other and isinstance(choice, str):
+            return OmegaConf.create({other[1:]: _compose(other[1:], choice)})
+    raise ConfigError(f"{where}: defaults entry {show(entry)} needs Hydra to compose it")
 
 
 def build(cls: type[T], values: Mapping[str, Any], where: str) -> T:
@@ -273,10 +316,32 @@ class SonarParams:
             )
 
 
+WEIGHT = {"ge": -1e6, "le": 1e6}
+"""The range of a reward weight: any finite number of sensible size."""
+
+
+@dataclasses.dataclass(frozen=True)
+class RewardWeights:
+    """The reward's terms (``conf/env/default.yaml`` ``reward``; the env's docstring says what
+    each counts)."""
+
+    progress_per_m: float = ruled(**WEIGHT, unit="per m")
+    contact: float = ruled(**WEIGHT, unit="per contact")
+    arrival: float = ruled(**WEIGHT)
+    time_per_s: float = ruled(**WEIGHT, unit="per s")
+    in_contact_per_s: float = ruled(**WEIGHT, unit="per s")
+    clearance_per_s: float = ruled(**WEIGHT, unit="per s")
+    clearance_margin_m: float = ruled(gt=0, le=10, unit="m")
+
+    def __post_init__(self) -> None:
+        validate(self, "reward")
+
+
 @dataclasses.dataclass(frozen=True)
 class EpisodeSettings:
-    """The env's stepping and episode keys (``conf/env/default.yaml``); ``reward`` is merged
-    into the file's own weights, so a partial dict changes only the keys it names."""
+    """The env's stepping and episode keys (``conf/env/default.yaml``), every one given;
+    ``reward`` becomes a plain dict of the checked ``RewardWeights``. ``max_time_s`` null in
+    the file means the scenario's own limit: the env fills it in before this is made."""
 
     control_period_s: float = ruled(ge=1e-3, le=10, unit="s")
     substeps: int = ruled(kind=int, ge=1, le=1000)
@@ -287,43 +352,61 @@ class EpisodeSettings:
     terminate_on_collision: bool = ruled(kind=bool)
     forcing: str  # checked against sandbox.world.FORCING by the env
     normalize_obs: bool = ruled(kind=bool)
-    reward: Mapping[str, float] = dataclasses.field(default_factory=dict)
+    reward: Mapping[str, float]
 
     def __post_init__(self) -> None:
+        if self.max_time_s is None:
+            raise ConfigError(
+                "max_time_s=None: the scenario has no max_time_s of its own; give max_time_s, "
+                "a finite number > 0 (s)"
+            )
         validate(self, "")
-        defaults = load_yaml("env", "default")["reward"]
-        given = self.reward
-        if not isinstance(given, Mapping):
-            raise ConfigError(f"reward={show(given)} must be a dict of weights {sorted(defaults)}")
-        unknown = sorted(map(str, set(given) - set(defaults)))
-        if unknown:
-            raise ConfigError(f"reward: unknown key(s) {unknown}; allowed: {sorted(defaults)}")
-        weight = Rule(ge=-1e6, le=1e6)
-        rules = {"clearance_margin_m": Rule(gt=0, le=10, unit="m")}
-        merged = {
-            k: rules.get(k, weight).check(given.get(k, v), f"reward.{k}")
-            for k, v in defaults.items()
-        }
-        object.__setattr__(self, "reward", merged)
+        if not isinstance(self.reward, Mapping):
+            names = [field.name for field in dataclasses.fields(RewardWeights)]
+            raise ConfigError(f"reward={show(self.reward)} must be a dict of weights {names}")
+        weights = build(RewardWeights, self.reward, "reward")
+        object.__setattr__(self, "reward", dataclasses.asdict(weights))
+
+
+def complete(cls: type, values: Any) -> bool:
+    """Whether ``values`` is a mapping that gives every field of dataclass ``cls``: a config
+    Hydra has composed, which is taken as it is, with no file read again."""
+    names = {field.name for field in dataclasses.fields(cls)}
+    return isinstance(values, Mapping) and names <= set(values)
 
 
 def episode_settings(**overrides: Any) -> EpisodeSettings:
-    """The episode settings of ``conf/env/default.yaml`` with keyword overrides."""
-    settings = load_yaml("env", "default")
-    unknown = sorted(map(str, set(overrides) - set(settings)))
+    """The episode settings: ``overrides`` as they are when they give every key with the whole
+    ``reward`` (the env config Hydra composed); else laid over ``conf/env/default.yaml``, a
+    partial ``reward`` dict key by key (the Python API's defaults)."""
+    names = sorted(field.name for field in dataclasses.fields(EpisodeSettings))
+    unknown = sorted(map(str, set(overrides) - set(names)))
     if unknown:
-        raise ConfigError(f"unknown env argument(s) {unknown}; allowed: {sorted(settings)}")
-    return build(EpisodeSettings, {**settings, **overrides}, "env")
+        raise ConfigError(f"unknown env argument(s) {unknown}; allowed: {names}")
+    if not (complete(EpisodeSettings, overrides) and complete(RewardWeights, overrides["reward"])):
+        defaults = load_yaml("env", "default")
+        reward = overrides.get("reward", {})
+        if isinstance(reward, Mapping):
+            overrides = {**overrides, "reward": {**defaults["reward"], **reward}}
+        overrides = {**defaults, **overrides}
+    return build(EpisodeSettings, overrides, "env")
 
 
 def robot_params(name: str = "sur", **overrides: Any) -> RobotParams:
-    """Robot parameters from ``conf/robot/<name>.yaml`` with keyword overrides."""
-    return build(RobotParams, {**load_yaml("robot", name), **overrides}, "robot")
+    """Robot parameters from ``conf/robot/<name>.yaml`` with keyword overrides, or from the
+    overrides alone when they give every key (a composed config)."""
+    return build(RobotParams, _over(RobotParams, "robot", name, overrides), "robot")
 
 
 def sonar_params(name: str = "us1000", **overrides: Any) -> SonarParams:
-    """Sonar parameters from ``conf/sonar/<name>.yaml`` with keyword overrides."""
-    return build(SonarParams, {**load_yaml("sonar", name), **overrides}, "sonar")
+    """Sonar parameters from ``conf/sonar/<name>.yaml`` with keyword overrides, or from the
+    overrides alone when they give every key (a composed config)."""
+    return build(SonarParams, _over(SonarParams, "sonar", name, overrides), "sonar")
+
+
+def _over(cls: type, group: str, name: str, overrides: dict[str, Any]) -> dict[str, Any]:
+    """``overrides`` when ``complete``, else laid over ``conf/<group>/<name>.yaml``."""
+    return overrides if complete(cls, overrides) else {**load_yaml(group, name), **overrides}
 
 
 def _split(

@@ -2,7 +2,7 @@
 # to the target and avoiding, with the safety distances of Eq. 13-14 as thresholds on the sonar
 # readings (see agents/basic.py for the rule).
 defaults:
-  - /pilot: default
+  - base/guided@_here_          # pilot, robot, sonar, echo mask (conf/agent/base)
   - _self_
 _target_: agents.basic.BasicController
 label: basic
@@ -15,6 +15,3 @@ avoid_reference: ${oc.select:reading.basic.avoid_reference,heading}   # reading.
 avoid_turn_deg: ${oc.select:reading.basic.avoid_turn_deg,45.0}   # reading. Turn away while avoiding (deg)
 avoid_speed: ${oc.select:reading.basic.avoid_speed,0.5}   # reading. Speed while avoiding, fraction of top speed
 cruise_speed: 1.0                # speed while going to the target, fraction of top speed
-robot: sur                       # robot model the pilot is tuned on (conf/robot)
-sonar: us1000                    # sonar whose max range means "no echo" (conf/sonar)
-ignore_beyond_target: true       # an echo farther than the target is not in the way (our amendment)

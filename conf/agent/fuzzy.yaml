@@ -3,7 +3,7 @@
 # "reading" follow the chosen conf/reading/ (default reading=paper, whose file cites the paper's
 # sentence behind each); the value after the comma is reading=paper's, used outside Hydra.
 defaults:
-  - /pilot: default
+  - base/guided@_here_          # pilot, robot, sonar, echo mask (conf/agent/base)
   - _self_
 _target_: agents.fuzzy.controller.FuzzyController
 label: fuzzy                     # the agent's name in result tables
@@ -26,6 +26,3 @@ lag_m: 0.015                     # distance run during one 100 ms read interval 
 replan_step_m: null              # with speed_mode=constant: hold each decision for S_a x this many metres
                                  # (ref. [16]'s step-optimal planner; e.g. 0.05); null = decide at every read
 control_period_s: 0.1            # the env's control period (conf/env), to integrate u and r between decisions (s)
-robot: sur                       # robot model the pilot is tuned on (conf/robot)
-sonar: us1000                    # sonar whose max range means "no echo" (conf/sonar)
-ignore_beyond_target: true       # an echo farther than the target is not in the way (our amendment)

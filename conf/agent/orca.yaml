@@ -3,7 +3,7 @@
 # (privileged), sees static obstacles through its sonar, and flies its velocity with the pilot.
 # Needs the orca extra: pip install -e '.[orca]'.
 defaults:
-  - /pilot: default
+  - base/guided@_here_          # pilot, robot, sonar, echo mask (conf/agent/base)
   - _self_
 _target_: agents.orca.OrcaController
 label: orca (privileged)
@@ -16,6 +16,3 @@ margin_m: 0.1                    # added to every hull radius: the robot cannot 
                                  # 40, 52, 68, 62 % success
 echo_size_m: 0.05                # side of the square obstacle put at each sonar echo (m)
 cruise_speed: 1.0                # preferred speed towards the target, fraction of top speed
-robot: sur                       # robot model the pilot is tuned on (conf/robot)
-sonar: us1000                    # beams' mounting and max range (conf/sonar)
-ignore_beyond_target: true       # an echo farther than the target is not in the way

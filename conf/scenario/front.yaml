@@ -1,15 +1,15 @@
 # The paper's "moving obstacle ahead" (Sec. 4.1, Tables 3-4): another SUR drives straight at the
 # robot along the start-target line. Coordinates are the paper's NDI tracker frame (m); the
 # 2.5 m x 2.0 m tank is placed so that the start at x = 0 fits a 0.155 m hull.
-builder: fixed
-tank_m: [-0.2, 0.0, 2.3, 2.0]    # xmin, ymin, xmax, ymax (m)
+defaults:
+  - base/paper_tank@_here_        # tank, no obstacles, jitter, still water, time limit
+  - _self_
+name: front                      # the scenario column of the result tables
 robots:
   - start: [0.0, 0.95]           # m
     target: [2.1, 0.95]          # m
     heading_deg: null            # null = facing the target
 start_lateral_offset_m: 0.0      # moves the start sideways, left of the start-target line > 0 (m)
-obstacles: []                    # static obstacles: a list of {circle: [x, y, r]} /
-                                 # {rect: [x, y, w, h, angle_deg]}, or a count drawn at random
 mover_variant: ${oc.select:reading.front_mover,head_on}   # which of mover_variants runs (reading):
                                  # head_on (Sec. 4.1: both robots' targets "in a straight line") | crossing
 mover_variants:
@@ -28,10 +28,3 @@ mover_variants:
 obstacle_speed: 0.03             # m/s. The tank's slave SUR speed is not given; at 3 cm/s both of the
                                  # paper's methods can avoid it. The paper's simulation used 20-50 cm/s
                                  # (Table 3, garbled): sweep it with experiment=speeds
-jitter:                          # per-seed variation, like the paper's repeated runs
-  start_m: 0.02                  # uniform +- on each start coordinate (m)
-  heading_deg: 5.0               # uniform +- on the start heading (deg)
-  mover_delay_s: 1.0             # movers start after U(0, this) seconds
-current:                         # uniform water current; damping acts on the velocity relative to it
-  speed_m_s: 0.0                 # m/s
-  heading_deg: 0.0               # direction it flows to, CCW from the x axis (deg)

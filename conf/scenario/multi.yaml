@@ -1,5 +1,6 @@
 # Several robots on a ring, each heading for the point opposite its start, so every path crosses
 # the centre; static obstacles and a moving obstacle on top. Every robot sees the others.
+name: multi                      # the scenario column of the result tables
 builder: ring
 robots: 4                        # number of robots
 ring_radius_m: 1.4               # grows to fit more robots: max(this, 0.1 m x robots)

@@ -1,5 +1,6 @@
 # The paper's Fig. 8 setting: an unknown field of static obstacles (20 or 30 in the paper), start
 # and target drawn per seed at least `min_separation_m` apart, or given.
+name: random                     # the scenario column of the result tables
 builder: random
 tank_m: [0.0, 0.0, 6.0, 5.0]     # xmin, ymin, xmax, ymax (m): 30 m2 for 20-30 obstacles
 obstacles: 20                    # count of static obstacles
