@@ -65,7 +65,7 @@ def train_rate(cfg, venv, steps: int, recorded: tuple[str, ...]) -> tuple[float,
 
 def stepping_rate(cfg, procs: int, steps: int) -> float:
     """Agent-steps/s of ``sandbox.vec_env`` alone, random actions, ``procs`` processes."""
-    venv = sandbox.vec_env(cfg.n_envs, procs, **job.env_kwargs(cfg, "multi"))
+    venv = sandbox.vec_env(cfg.n_envs, procs, **job.env_kwargs(cfg))
     venv.seed(0)
     venv.reset()
     rng = np.random.default_rng(0)
@@ -86,7 +86,7 @@ def main(steps: int = STEPS) -> None:
     with initialize_config_module("conf", version_base="1.3"):
         cfg = compose("train", overrides=["scenario=multi", "robots=4"])
     torch.set_num_threads(int(cfg.train.torch_threads))
-    ours = sandbox.vec_env(cfg.n_envs, **job.env_kwargs(cfg, "multi"))
+    ours = sandbox.vec_env(cfg.n_envs, **job.env_kwargs(cfg))
     name, spread = simple_spread(4)
     theirs = supersuit.concat_vec_envs_v1(
         supersuit.pettingzoo_env_to_vec_env_v1(spread),

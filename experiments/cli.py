@@ -181,14 +181,15 @@ class Plan:
 def preflight(
     config_name: str,
     argv: Sequence[str],
-    check: Callable[[DictConfig, DictConfig], None],
+    check: Callable[[DictConfig], None],
     replayed: Sequence[str] = (),
 ) -> Plan | None:
-    """Compose every job of the run or sweep and ``check(config, hydra.runtime.choices)``,
-    which raises ``ConfigError`` for bad input; then check the launcher, the results folder and,
-    for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds Hydra flags
-    or another sweeper than the basic one is configured. Jobs that differ only in plain values
-    of the top-level keys ``replayed`` are composed once: those values are set on a copy."""
+    """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
+    node), which raises ``ConfigError`` for bad input; then check the launcher, the results
+    folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
+    Hydra flags or another sweeper than the basic one is configured. Jobs that differ only in
+    plain values of the top-level keys ``replayed`` are composed once: those values are set on
+    a copy."""
     from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
@@ -206,7 +207,7 @@ def preflight(
             jobs = [overrides]
         if jobs is None:
             return None
-        composed: dict[tuple[str, ...], tuple[DictConfig, DictConfig]] = {}
+        composed: dict[tuple[str, ...], DictConfig] = {}
         checked = [
             (job, _checked(_composed(config_name, job, replayed, composed), job, check, multirun))
             for job in jobs
@@ -240,12 +241,12 @@ def _composed(
     config_name: str,
     job: list[str],
     replayed: Sequence[str],
-    cache: dict[tuple[str, ...], tuple[DictConfig, DictConfig]],
-) -> tuple[DictConfig, DictConfig]:
-    """Job ``job``'s config without the ``hydra`` node, and its ``hydra.runtime.choices``. The
-    config is composed without the plain overrides of ``replayed`` keys (once per set of the
-    other overrides, kept in ``cache``) and those values are set on a copy: what composing
-    with them gives, as they are values of the primary config and no choices."""
+    cache: dict[tuple[str, ...], DictConfig],
+) -> DictConfig:
+    """Job ``job``'s config without the ``hydra`` node. It is composed without the plain
+    overrides of ``replayed`` keys (once per set of the other overrides, kept in ``cache``)
+    and those values are set on a copy: what composing with them gives, as they are values of
+    the primary config and no choices."""
     from hydra import compose
 
     parsed = OverridesParser.create().parse_overrides(list(job))
@@ -253,15 +254,13 @@ def _composed(
     rest = tuple(o.input_line for o in parsed if o not in replay)
     if rest not in cache:
         cfg = compose(config_name, overrides=list(rest), return_hydra_config=True)
-        choices = cfg.hydra.runtime.choices
         with open_dict(cfg):
             del cfg["hydra"]
-        cache[rest] = (cfg, choices)
-    cfg, choices = cache[rest]
-    cfg = copy.deepcopy(cfg)
+        cache[rest] = cfg
+    cfg = copy.deepcopy(cache[rest])
     for override in replay:
         OmegaConf.update(cfg, override.get_key_element(), override.value())
-    return cfg, choices
+    return cfg
 
 
 def _plain(override: Override) -> bool:
@@ -275,15 +274,11 @@ def _plain(override: Override) -> bool:
     )
 
 
-def _checked(
-    composed: tuple[DictConfig, DictConfig], job: list[str], check, multirun: bool
-) -> DictConfig:
-    """Job ``job``, composed as (config, choices), checked; its config. An error names the
-    job when there are several."""
-    cfg, choices = composed
+def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConfig:
+    """Job ``job``'s composed config, checked. An error names the job when there are several."""
     where = f" (job {' '.join(job)})" if multirun and job else ""
     try:
-        check(cfg, choices)
+        check(cfg)
     except ConfigError as error:
         raise ConfigError(f"{one_line(error)}{where}") from None
     except (ValueError, TypeError) as error:  # a value of the wrong kind, deep down

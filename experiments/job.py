@@ -7,10 +7,11 @@ top-level overrides), builds the environment and one controller per robot, and r
 row: the condition keys as measured in the world (``CONDITION``), then ``agent`` (its label),
 ``seed``, ``robot`` and the metric columns of ``experiments.metrics``.
 
-The scenario reaches the environment as Hydra composed it (``conf/scenario/<name>.yaml`` with
-any ``scenario.<key>=`` override) under its name from ``hydra.runtime.choices.scenario``; the
-top-level ``obstacles``, ``obstacle_speed``, ``robots``, ``target`` and ``start`` override it
-when not null. ``robot`` and ``sonar`` go as composed dicts, ``env`` as keyword arguments.
+Everything reaches the environment as Hydra composed it, and no config file is read again:
+the scenario (``conf/scenario/<name>.yaml``, which carries its own ``name``, with any
+``scenario.<key>=`` override), overridden by the top-level ``obstacles``, ``obstacle_speed``,
+``robots``, ``target`` and ``start`` when not null; ``robot`` and ``sonar`` as composed dicts;
+``env`` as keyword arguments.
 
 In a sweep, ``run_job`` writes a job's folder: ``trajectories.npz``, ``episodes.csv`` and last
 ``job.json`` (a fingerprint of the config), each through a temporary file and ``os.replace``,
@@ -99,24 +100,23 @@ EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.
 """A job folder's files."""
 
 
-def env_kwargs(cfg: DictConfig, scenario: str) -> dict[str, Any]:
-    """``sandbox.parallel_env``'s keyword arguments for the condition: the composed scenario
-    under its name ``scenario`` with the top-level overrides, robot, sonar and episode
-    settings; a null value keeps the default."""
+def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
+    """``sandbox.parallel_env``'s keyword arguments for the condition, all as composed: the
+    scenario with the top-level overrides (null keeps the scenario's value), the robot, the
+    sonar and every episode setting (``max_time_s`` null: the scenario's own)."""
     plain = OmegaConf.to_container(cfg, resolve=True)
-    episode = {key: value for key, value in plain["env"].items() if value is not None}
     return {
-        "scenario": {**plain["scenario"], "name": scenario},
+        "scenario": plain["scenario"],
         **{key: plain[key] for key in OVERRIDES},
         "robot": plain["robot"],
         "sonar": plain["sonar"],
-        **episode,
+        **plain["env"],
     }
 
 
-def make_env(cfg: DictConfig, scenario: str, render_mode: str | None = None):
+def make_env(cfg: DictConfig, render_mode: str | None = None):
     """The condition's environment (``env_kwargs``)."""
-    return sandbox.parallel_env(**env_kwargs(cfg, scenario), render_mode=render_mode)
+    return sandbox.parallel_env(**env_kwargs(cfg), render_mode=render_mode)
 
 
 def make_controllers(cfg: DictConfig, robots: int) -> list:
@@ -156,7 +156,7 @@ def _seeds(cfg: DictConfig) -> range:
     return range(start, min(start + chunk, offset + seeds))
 
 
-def check(cfg: DictConfig, scenario: str, built: set[str] | None = None) -> None:
+def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     """Raise ``ConfigError`` now for what would make the job fail at its start: seeds, the
     scenario and its overrides (one trial layout is drawn), the robot, sonar and agent.
 
@@ -170,9 +170,9 @@ def check(cfg: DictConfig, scenario: str, built: set[str] | None = None) -> None
             f"correction={correction!r} is unknown; choose one of {sorted(CORRECTIONS)}"
         )
     built = set() if built is None else built
-    env_key = json.dumps(["env", env_kwargs(cfg, scenario)], sort_keys=True, default=str)
+    env_key = json.dumps(["env", env_kwargs(cfg)], sort_keys=True, default=str)
     if env_key not in built:
-        make_env(cfg, scenario).close()
+        make_env(cfg).close()
         built.add(env_key)
     models = OmegaConf.to_container(cfg, resolve=True)
     agent = {key: models[key] for key in ("agent", "robot", "sonar")}
@@ -196,7 +196,6 @@ def condition(env) -> dict[str, Any]:
 
 def run_episodes(
     cfg: DictConfig,
-    scenario: str,
     frames: list | None = None,
     on_episode: Callable[[int, int], None] | None = None,
 ) -> tuple[pd.DataFrame, list[Episode]]:
@@ -206,7 +205,7 @@ def run_episodes(
     ``on_episode(done, total)`` is called after each episode.
     """
     seeds = _seeds(cfg)
-    env = make_env(cfg, scenario, render_mode="rgb_array" if frames is not None else None)
+    env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
     rows, episodes = [], []
     try:
         controllers = make_controllers(cfg, len(env.possible_agents))
@@ -229,11 +228,11 @@ def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
     return frame.sort_values([*CONDITION, *IDENTITY], kind="stable", ignore_index=True)
 
 
-def fingerprint(cfg: DictConfig, scenario: str) -> str:
-    """A hash of everything that decides the job's rows: the resolved config and scenario name."""
+def fingerprint(cfg: DictConfig) -> str:
+    """A hash of everything that decides the job's rows: the resolved config."""
     plain = OmegaConf.to_container(cfg, resolve=True)
     plain.pop("hydra", None)
-    text = json.dumps({"config": plain, "scenario": scenario}, sort_keys=True, default=str)
+    text = json.dumps({"config": plain}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -255,12 +254,12 @@ class JobResult:
     seconds: float
 
 
-def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResult:
+def run_job(cfg: DictConfig, folder: Path, name: str) -> JobResult:
     """Run the condition into ``folder`` unless it is finished there; never raises.
 
     ``name`` (the folder's path in the sweep) prefixes every log line.
     """
-    key = fingerprint(cfg, scenario)
+    key = fingerprint(cfg)
     if finished(folder, key):
         log.info("%s: finished before, skipped", name)
         return JobResult(name, "skipped", 0, 0.0)
@@ -268,7 +267,7 @@ def run_job(cfg: DictConfig, folder: Path, scenario: str, name: str) -> JobResul
     start = time.perf_counter()
     try:
         with progress.Heartbeat(name, len(_seeds(cfg))) as beat:
-            frame, episodes = run_episodes(cfg, scenario, on_episode=beat.episode)
+            frame, episodes = run_episodes(cfg, on_episode=beat.episode)
         keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))
         write_csv(frame, folder / EPISODES)

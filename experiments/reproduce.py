@@ -80,7 +80,7 @@ def check(parts: dict[str, list[str]], argv: list[str], top: Path) -> None:
             cli.preflight(
                 "sweep",
                 part_argv(overrides, argv, top / name),
-                lambda cfg, choices: job.check(cfg, choices.scenario),
+                job.check,
             )
         except ConfigError as error:
             raise ConfigError(f"{cli.one_line(error)} (part {name})") from None

@@ -75,9 +75,9 @@ def run(cfg: DictConfig) -> None:
         run_condition(cfg)
 
 
-def check(cfg: DictConfig, choices: DictConfig) -> None:
+def check(cfg: DictConfig) -> None:
     """What ``preflight`` runs: the job's dry build and the ``render`` setting."""
-    job.check(cfg, choices.scenario)
+    job.check(cfg)
     animation_path(cfg, Path("."))
 
 
@@ -92,12 +92,12 @@ def launch(argv: list[str]) -> int:
 def run_condition(cfg: DictConfig) -> None:
     """Run the condition, write its tables (and animation, figures) and print its metrics."""
     hc = HydraConfig.get()
-    folder, scenario = Path(hc.runtime.output_dir), hc.runtime.choices.scenario
+    folder = Path(hc.runtime.output_dir)
     animation = animation_path(cfg, folder)
     frames = Frames() if animation else None
 
     with progress.Heartbeat("run", cfg.seeds) as beat:
-        rows, episodes = job.run_episodes(cfg, scenario, frames=frames, on_episode=beat.episode)
+        rows, episodes = job.run_episodes(cfg, frames=frames, on_episode=beat.episode)
     formats.write_csv(rows, folder / job.EPISODES)
     summary = tables.summary(rows)
     formats.write_csv(summary, folder / "summary.csv")

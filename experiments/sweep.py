@@ -61,7 +61,7 @@ def run_one(cfg: DictConfig) -> None:
         cfg.variant = job.split_overrides(hc.overrides.task)[1]
     folder, sweep_dir = Path(hc.runtime.output_dir), Path(hc.sweep.dir)
     name = folder.relative_to(sweep_dir.absolute()).as_posix()
-    result = job.run_job(cfg, folder, hc.runtime.choices.scenario, name)
+    result = job.run_job(cfg, folder, name)
     log.info(progress.job_ended(sweep_dir, name, result.status, result.episodes, result.seconds))
 
 
@@ -102,10 +102,10 @@ def alive(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
 
 
-def check(cfg: DictConfig, choices: DictConfig, built: set[str] | None = None) -> None:
+def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     """What ``preflight`` runs for each job: ``job.check``, a dry build of its env and agent
     (each distinct one once, given the set ``built`` shared by the sweep's jobs)."""
-    job.check(cfg, choices.scenario, built)
+    job.check(cfg, built)
 
 
 def check_reference(plan: cli.Plan, argv: list[str]) -> None:

@@ -156,7 +156,7 @@ def plot_curve(curve: pd.DataFrame, path: Path, title: str) -> None:
         plt.close(fig)
 
 
-def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
+def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
     """Train as ``cfg`` says and write the run's files into ``folder``; the learning curve."""
     steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
     n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
@@ -171,7 +171,7 @@ def train(cfg: DictConfig, folder: Path, scenario: str) -> pd.DataFrame:
 
     torch.set_num_threads(int(cfg.train.torch_threads))
     torch.use_deterministic_algorithms(True)
-    kwargs = job.env_kwargs(cfg, scenario)
+    kwargs, scenario = job.env_kwargs(cfg), cfg.scenario.name
     (folder / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     venv = sandbox.vec_env(n_envs, n_procs, **kwargs)
     rows: list[dict[str, Any]] = []
@@ -212,7 +212,7 @@ def main(cfg: DictConfig) -> None:
     with cli.bad_input_exits():
         hc = HydraConfig.get()
         folder = Path(hc.runtime.output_dir)
-        curve = train(cfg, folder, hc.runtime.choices.scenario)
+        curve = train(cfg, folder)
         last = curve.iloc[-1] if len(curve) else None
         if last is not None:
             print(

@@ -18,14 +18,10 @@ from experiments import cli, job
 cli.register_resolvers()
 
 
-def check(cfg, choices) -> None:
-    job.check(cfg, choices.scenario)
-
-
 def preflight_error(*argv: str) -> str:
     """The one-line message of the error ``preflight`` raises for ``argv``."""
     with pytest.raises(cli.BAD_INPUT_ERRORS) as caught:
-        cli.preflight("sweep", list(argv), check)
+        cli.preflight("sweep", list(argv), job.check)
     return cli.one_line(caught.value)
 
 
@@ -52,12 +48,12 @@ def test_bad_sweep_input_is_caught_before_any_job_starts(argv, words):
 
 
 def test_a_good_sweep_passes_the_checks_and_counts_its_jobs():
-    plan = cli.preflight("sweep", ["obstacles=20,30"], check)
+    plan = cli.preflight("sweep", ["obstacles=20,30"], job.check)
     assert len(plan.jobs) == 4 and plan.multirun
 
 
 def test_hydra_flags_skip_the_checks():
-    assert cli.preflight("sweep", ["--cfg", "job", "agent=xyz"], check) is None
+    assert cli.preflight("sweep", ["--cfg", "job", "agent=xyz"], job.check) is None
 
 
 def test_grid_lets_the_command_line_replace_a_swept_key():

@@ -158,7 +158,7 @@ def test_a_ctrl_c_inside_a_compiled_kernel_is_not_a_job_failure(tmp_path, monkey
     monkeypatch.setattr(job, "run_episodes", interrupted_kernel)
     cfg = OmegaConf.create({"seeds": 2, "seed_offset": 0, "agent": {"label": "fuzzy"}})
     with pytest.raises(KeyboardInterrupt):
-        job.run_job(cfg, tmp_path, "random", "a_job")
+        job.run_job(cfg, tmp_path, "a_job")
     assert not (tmp_path / job.FAILED).exists()
 
 
