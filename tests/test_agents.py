@@ -14,8 +14,8 @@ from agents.base import act_all
 from agents.fuzzy import infer_one
 from sandbox import contract
 from sandbox.params import ConfigError, config_names, robot_params
+from tests.configs import SELF_CONTAINED
 
-NAMES = ["fuzzy", "basic", "apf", "random"]
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -23,11 +23,14 @@ def observation(l1=0.8, l2=0.8, r1=0.8, r2=0.8, alpha=0.0, distance=2.0, u=0.0, 
     return np.array([l1, l2, r1, r2, alpha, distance, u, v, r], dtype=np.float32)
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", SELF_CONTAINED)
 def test_every_controller_maps_observations_into_the_action_space(name):
     env = sandbox.parallel_env(scenario="random")
+    env.reset(seed=0)
     controller = agents.make(name)
     controller.reset(seed=0)
+    if hasattr(controller, "attach"):  # a privileged controller reads env.scene()
+        controller.attach(env, 0)
     space, rng = env.action_space("sur_0"), np.random.default_rng(0)
     for _ in range(200):
         obs = env.observation_space("sur_0").sample()

@@ -22,6 +22,7 @@ from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
 from sandbox.params import ConfigError, config_names
+from tests.configs import SELF_CONTAINED
 
 TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
 JOBS = ("agent=basic,env.max_time_s=20,seeds=2", "agent=fuzzy,env.max_time_s=20,seeds=2")
@@ -204,24 +205,6 @@ def test_agent_and_other_overrides_keep_conditions_apart():
     )
     assert own == "gain=2,table=printed"
     assert variant == "robot.jet_thrust_n=0.2,sonar.dropout_prob=0.1"
-
-
-def needs_input(name: str) -> bool:
-    """Whether agent ``name``, composed into a condition, lacks a value the command line must
-    give: a mandatory ``???`` (external's ``_target_``) or an interpolation of a key that is
-    null by default (learned's ``checkpoint``)."""
-    from hydra import compose, initialize_config_module
-
-    with initialize_config_module("conf", version_base="1.3"):
-        agent = compose("job", overrides=[f"agent={name}"]).agent
-    return any(
-        OmegaConf.is_missing(agent, key)
-        or (OmegaConf.is_interpolation(agent, key) and agent[key] is None)
-        for key in agent
-    )
-
-
-SELF_CONTAINED = [name for name in config_names("agent") if not needs_input(name)]
 
 
 def test_the_agents_that_need_input_are_the_expected_ones():
