@@ -8,6 +8,8 @@ defaults:
   - hydra: default               # results folders and job names (conf/hydra/default.yaml)
   - _self_
   - experiment: null             # a study as a set of overrides (conf/experiment), e.g. paper_fig8
+# conf/condition/ holds one setting of the world (scenario, sonar, current), a value an experiment
+# sweeps (condition=sim_front,real_front); conf/experiment/ holds a whole study: name, grid, default.
   - override hydra/launcher: joblib   # one worker per core (hydra.launcher.n_jobs=-1); or basic,
                                       # submitit_local, submitit_slurm, ray
 
