@@ -83,12 +83,13 @@ def test_each_scenario_carries_its_own_name(name):
     assert composed([f"scenario={name}"], "job")["scenario"]["name"] == name
 
 
-def test_job_yaml_lists_every_scenario_and_agent():
+@pytest.mark.parametrize("group", ["scenario", "agent", "reading"])
+def test_job_yaml_lists_every_choice_of_its_groups(group):
+    """The comment beside a group in conf/job.yaml's defaults list names all its files."""
     text = (resources.files("conf") / "job.yaml").read_text()
-    for group in ("scenario", "agent"):
-        (line,) = re.findall(rf"^  - {group}: \w+ +# (.*)$", text, re.MULTILINE)
-        listed = line.split(" (conf/")[0].split(" | ")
-        assert sorted(listed) == config_names(group), f"conf/job.yaml's {group} comment"
+    entry = re.search(rf"^  - {group}: .*?(?=^  - )", text, re.MULTILINE | re.DOTALL).group()
+    (listed,) = re.findall(r"\w+(?: \| \w+)+", entry)
+    assert sorted(listed.split(" | ")) == config_names(group), f"conf/job.yaml's {group} list"
 
 
 @pytest.mark.parametrize("scenario", ["front", "random"])
