@@ -32,7 +32,7 @@ from sandbox.sonar import Sonar
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
 FORCING = ("auto", "batched", "python")
-BATCHED_FROM_ROBOTS = 3  # "auto" batches from this many robots (benchmarks/world_step.py)
+BATCHED_FROM_ROBOTS = 2  # "auto" batches from this many robots (benchmarks/world_step.py)
 STATE_COLUMNS = [COL_X, COL_Y, COL_PSI, COL_VX, COL_VY, COL_R]  # robot_states' order
 # The property setters themselves: pymunk's own __setattr__ wrapper costs as much as the
 # physics sub-step in the hot loop, and only serves type checkers.

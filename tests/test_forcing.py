@@ -67,10 +67,9 @@ def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacle
     assert batched.contacts == python.contacts
 
 
-def test_auto_batches_from_three_robots_and_bad_values_are_refused():
+def test_auto_batches_from_two_robots_and_bad_values_are_refused():
     assert build(1, 0).forcing == "python"
-    assert build(2, 0).forcing == "python"
-    assert build(3, 0).forcing == "batched"
+    assert build(2, 0).forcing == "batched"
     with pytest.raises(ValueError, match="forcing='numba' must be one of"):
         build(1, 0, forcing="numba")
 

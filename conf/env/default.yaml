@@ -7,7 +7,7 @@ collision_slop_m: 0.001          # overlap pymunk allows before pushing bodies a
 solver_iterations: 20            # pymunk contact solver iterations per physics step
 forcing: auto                    # robots' hydrodynamics: batched (one kernel for all robots),
                                  # python (robot by robot, the reference), or auto (batched from
-                                 # 3 robots, where it is faster); the same bits either way
+                                 # 2 robots, where it is faster); the same bits either way
 max_time_s: null                 # truncation (s); null = the scenario's own max_time_s (conf/scenario)
 arrival_tolerance_m: 0.05        # a robot whose centre is this close to its target has arrived
 terminate_on_collision: false    # true: a contact ends that robot's episode
