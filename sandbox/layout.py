@@ -60,7 +60,11 @@ COUNT = Rule(int, ge=0, le=10_000)
 def free_space(
     obstacles: Sequence[Obstacle], bounds: Bounds, radius: float, cell_m: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Boolean grid of cells where a disc of ``radius`` fits, and the cell centres' x and y."""
+    """Boolean grid of cells where a disc of ``radius`` fits, and the cell centres' x and y.
+
+    Each obstacle is measured only in the window of cells around it that it could cover: a
+    cell centre more than its bounding radius + ``radius`` (+ two cells of slack) away is free
+    of it, so the grid is the same as measuring every obstacle at every cell."""
     xmin, ymin, xmax, ymax = bounds
     xs = np.arange(xmin + cell_m / 2, xmax, cell_m)
     ys = np.arange(ymin + cell_m / 2, ymax, cell_m)
@@ -68,7 +72,10 @@ def free_space(
     free = (px >= xmin + radius) & (px <= xmax - radius) & (py >= ymin + radius)
     free &= py <= ymax - radius
     for ob in obstacles:
-        free &= ob.distance(px, py) > radius
+        reach = ob.bounding_radius + radius + 2 * cell_m
+        j = slice(*np.searchsorted(xs, (ob.x - reach, ob.x + reach)))
+        i = slice(*np.searchsorted(ys, (ob.y - reach, ob.y + reach)))
+        free[i, j] &= ob.distance(px[i, j], py[i, j]) > radius
     return free, xs, ys
 
 

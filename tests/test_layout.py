@@ -6,13 +6,33 @@ import math
 import numpy as np
 import pytest
 
-from sandbox.layout import FieldSpec, LayoutError, is_solvable, random_field
+from sandbox.layout import FieldSpec, LayoutError, free_space, is_solvable, random_field
 from sandbox.params import ConfigError
-from sandbox.shapes import Rect
+from sandbox.shapes import Circle, Rect
 
 R = 0.155
 TANK = (0.0, 0.0, 2.5, 2.0)
 PAIRS = [((0.4, 1.0), (2.1, 1.0))]
+
+
+def test_free_space_measures_each_obstacle_near_it_only_and_gives_the_full_grid():
+    # The reference: every obstacle measured at every cell centre.
+    rng = np.random.default_rng(0)
+    bounds = (0.0, 0.0, 4.0, 3.0)
+    for _ in range(100):
+        obstacles = [
+            Circle(rng.uniform(-0.5, 4.5), rng.uniform(-0.5, 3.5), rng.uniform(0.01, 0.3))
+            if rng.random() < 0.5
+            else Rect(*rng.uniform(-0.5, 4.5, 2), *rng.uniform(0.01, 0.3, 2), rng.uniform(-3, 3))
+            for _ in range(rng.integers(0, 40))
+        ]
+        cell, radius = rng.choice([0.005, 0.02, 0.05]), rng.uniform(0.0, 0.3)
+        free, xs, ys = free_space(obstacles, bounds, radius, cell)
+        px, py = np.meshgrid(xs, ys, indexing="xy")
+        expected = (px >= radius) & (px <= 4.0 - radius) & (py >= radius) & (py <= 3.0 - radius)
+        for ob in obstacles:
+            expected &= ob.distance(px, py) > radius
+        np.testing.assert_array_equal(free, expected)
 
 
 def test_a_wall_of_obstacles_with_no_gap_is_unsolvable_and_a_hull_wide_gap_is_solvable():
