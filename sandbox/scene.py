@@ -86,8 +86,7 @@ class Layout:
 
 def _read_only(view) -> None:
     """Mark every array field of ``view`` read-only."""
-    for field in dataclasses.fields(view):
-        value = getattr(view, field.name)
+    for value in vars(view).values():
         if isinstance(value, np.ndarray):
             value.flags.writeable = False
 
@@ -98,7 +97,7 @@ def snapshot(world, targets: np.ndarray, active: np.ndarray) -> Scene:
     n = len(world.bodies)
     return Scene(
         time_s=world.time_s,
-        bounds=tuple(float(b) for b in world.spec.bounds),
+        bounds=tuple(map(float, world.spec.bounds)),
         robot_poses=world.poses.copy(),
         robot_velocities=world.velocities().copy(),
         robot_radius_m=np.full(n, world.robot.radius_m),
@@ -120,7 +119,7 @@ def wall_gaps(poses: np.ndarray, bounds, radius_m: float) -> np.ndarray:
     """Each robot's hull-to-wall gap (m): its distance to the nearest side of the tank."""
     xmin, ymin, xmax, ymax = bounds
     x, y = poses[:, 0], poses[:, 1]
-    return np.minimum.reduce([x - xmin, xmax - x, y - ymin, ymax - y]) - radius_m
+    return np.minimum(np.minimum(x - xmin, xmax - x), np.minimum(y - ymin, ymax - y)) - radius_m
 
 
 def layout(world, scenario: dict, sonar) -> Layout:
