@@ -3,9 +3,10 @@
 ``OBSERVATION`` declares each observation index once: its name, meaning, unit, bounds and the
 physical scale ``normalize_obs`` divides it by. The env's observation space, its clipping
 bounds, its normalisation and the observation kernel's column order (``sandbox.observe``) are
-all built from it, and a test checks the env docstring's table against it. A bound or scale is
-a number or the name of a quantity the env knows only once it is built (``QUANTITIES``),
-optionally negated with a leading ``-``.
+all built from it, and a test checks the env docstring's table against it. That is the
+observation of the default sensors; other sensors add their own fields after index 8
+(``sandbox.sensors``). A bound or scale is a number or the name of a quantity the env knows
+only once it is built (``QUANTITIES``), optionally negated with a leading ``-``.
 
 Action (float32 in [-1, 1], one row per robot): SURGE, the surge force X as a fraction of its
 limit (forward > 0), and YAW, the yaw moment N as a fraction of its limit (CCW, i.e. turning
@@ -15,7 +16,7 @@ left, > 0).
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import NamedTuple
 
 
@@ -62,6 +63,10 @@ L1, L2, R1, R2 = INDEX["L1"], INDEX["L2"], INDEX["R1"], INDEX["R2"]
 ALPHA, DISTANCE, U, V, R = INDEX["ALPHA"], INDEX["DISTANCE"], INDEX["U"], INDEX["V"], INDEX["R"]
 OBS_SIZE = len(OBSERVATION)
 SONAR = slice(L1, R2 + 1)
+BEAMS = OBSERVATION[SONAR]
+"""The default four-beam sonar's fields; a sonar of another beam count names its own."""
+NAVIGATION = OBSERVATION[ALPHA:]
+"""What follows the sonar's beams whatever the sensors: the target and the robot's motion."""
 
 SURGE, YAW = 0, 1
 ACT_SIZE = 2
@@ -75,12 +80,15 @@ def resolve(value: float | str, quantities: Mapping[str, float]) -> float:
     return sign * float(quantities[name])
 
 
-def bounds(quantities: Mapping[str, float]) -> tuple[list[float], list[float], list[float]]:
-    """Every index's (low, high, scale), each a list in observation order, for the env's
-    ``quantities`` (a value for each name in ``QUANTITIES``)."""
+def bounds(
+    quantities: Mapping[str, float], fields: Sequence[Field] = OBSERVATION
+) -> tuple[list[float], list[float], list[float]]:
+    """Every field's (low, high, scale), each a list in the order of ``fields`` (the default
+    observation, or an env's ``observation_fields``), for the env's ``quantities`` (a value for
+    each name in ``QUANTITIES``)."""
     missing = set(QUANTITIES) - set(quantities)
     if missing:
         raise KeyError(f"quantities lack {sorted(missing)}")
-    low = [resolve(f.low, quantities) for f in OBSERVATION]
-    high = [resolve(f.high, quantities) for f in OBSERVATION]
-    return low, high, [resolve(f.scale, quantities) for f in OBSERVATION]
+    low = [resolve(f.low, quantities) for f in fields]
+    high = [resolve(f.high, quantities) for f in fields]
+    return low, high, [resolve(f.scale, quantities) for f in fields]

@@ -13,9 +13,10 @@ from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
 from sandbox import contract, scenarios
-from sandbox.observe import COLUMNS, observe
+from sandbox.observe import columns, observe
 from sandbox.params import ConfigError, Rule, episode_settings, robot_from, show, sonar_from
 from sandbox.scene import Layout, Scene, layout, snapshot
+from sandbox.sensors import Choice, configure, observation_fields
 from sandbox.world import FORCING, World
 
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -36,7 +37,7 @@ class SURParallelEnv(ParallelEnv):
     are clipped.
 
     ## Observation Space
-    ``Box(float32, (9,))`` per agent:
+    ``Box(float32, (9,))`` per agent with the default sensors (the sonar alone):
 
     | Num | Observation                                   | Unit  | Min   | Max        |
     |-----|-----------------------------------------------|-------|-------|------------|
@@ -52,7 +53,11 @@ class SURParallelEnv(ParallelEnv):
 
     A sonar reading equal to the max range (0.8 m by default) means no echo. Velocities are
     clipped to the bounds. Ground truth (pose, clearance, contacts, ``reached``, ``success``)
-    is in ``infos``, never in the observation. Later additions will go after index 8. Beyond
+    is in ``infos``, never in the observation. Other sensors (``sensors``, ``sandbox.sensors``)
+    add their fields after index 8, in the order they are listed: ``sensors=["sonar",
+    "compass"]`` gives ``Box(float32, (11,))``, the heading's cosine and sine at 9 and 10. A
+    sonar of other than four beams reads one field per beam at the front, and the rest
+    follow them (``sandbox.sonar``). ``observation_fields`` names every index. Beyond
     the robots' sensors, ``scene()`` and ``layout()`` (``sandbox.scene``) are the public,
     read-only views of the state now and of the episode's fixed facts.
 
@@ -95,8 +100,10 @@ class SURParallelEnv(ParallelEnv):
     as a dict with its ``builder``), ``obstacles``,
     ``obstacle_speed`` (m/s), ``robots``, ``target`` and ``start`` ([x, y] m) override the
     scenario; ``robot`` and ``sonar`` are config names or dicts of overrides (a dict may name
-    its base with ``name``); the episode keys of ``conf/env/default.yaml``; ``render_mode``
-    (``"rgb_array"`` or ``"human"``) and ``render_size`` (pixels).
+    its base with ``name``); ``sensors``, the ``conf/sensor`` names of what the robots carry
+    (the sonar always; dicts of overrides allowed, see ``sandbox.sensors.Choice``); the episode
+    keys of ``conf/env/default.yaml``; ``render_mode`` (``"rgb_array"`` or ``"human"``) and
+    ``render_size`` (pixels).
 
     ## Example
     >>> import sandbox
@@ -125,6 +132,7 @@ class SURParallelEnv(ParallelEnv):
         start: tuple[float, float] | None = None,
         robot: str | dict | None = None,
         sonar: str | dict | None = None,
+        sensors: Choice | None = None,
         render_mode: str | None = None,
         render_size: tuple[int, int] = (640, 512),
         max_cycles: int | None = None,
@@ -165,9 +173,12 @@ class SURParallelEnv(ParallelEnv):
         self.robot = robot_from(robot)
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         self.sonar_params = sonar_from(sonar)
+        self._mounts = configure(sensors)  # the sensors besides the sonar
         # A trial layout checks the config now and tells how many robots there are.
         self.world = self._make_world(np.random.default_rng(0))
         self._check_layout(self.world.spec)
+        self.observation_fields = observation_fields(self.world.sensors)
+        """Every observation index's field (``sandbox.contract.Field``), in order."""
         n = len(self.world.bodies)
         self.possible_agents = [f"sur_{i}" for i in range(n)]
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
@@ -199,7 +210,15 @@ class SURParallelEnv(ParallelEnv):
             "top_speed": self.robot.top_speed_m_s,
             "top_yaw_rate": self.robot.top_yaw_rate_rad_s,
         }
-        low, high, scale = (np.array(c, np.float64) for c in contract.bounds(quantities))
+        fields = self.observation_fields
+        low, high, scale = (np.array(c, np.float64) for c in contract.bounds(quantities, fields))
+        index = {field.name: k for k, field in enumerate(fields)}
+        self._columns = columns(index, [field.name for field in self.world.sonar.fields])
+        self._extra = []  # the other sensors' columns, each a slice
+        start = len(self.world.sonar.fields) + len(contract.NAVIGATION)
+        for sensor in self.world.sensors[1:]:
+            self._extra.append(slice(start, start + len(sensor.fields)))
+            start += len(sensor.fields)
         self.obs_scale = scale.astype(np.float32)  # the physical bound of each index
         if self.normalize_obs:  # clip at the bounds in physical units, then divide
             low, high = np.maximum(low, -scale), np.minimum(high, scale)
@@ -238,6 +257,7 @@ class SURParallelEnv(ParallelEnv):
             self._slop_m,
             self._iterations,
             self._forcing,
+            self._mounts,
         )
 
     def _check_layout(self, spec) -> None:
@@ -357,9 +377,11 @@ class SURParallelEnv(ParallelEnv):
 
     def _observe(self) -> np.ndarray:
         world = self.world
-        out = np.empty((len(self.possible_agents), contract.OBS_SIZE), np.float32)
-        states, readings = world.robot_states, world.readings
-        observe(states, self._targets, readings, self._obs_low, self._obs_high, COLUMNS, out)
+        out = np.empty((len(self.possible_agents), len(self.observation_fields)), np.float32)
+        low, high = self._obs_low, self._obs_high
+        observe(world.robot_states, self._targets, world.readings, low, high, self._columns, out)
+        for sensor, cols in zip(world.sensors[1:], self._extra, strict=True):
+            np.clip(sensor.values, low[cols], high[cols], out=out[:, cols])
         if self.normalize_obs:
             out *= self._obs_inverse_scale
             np.clip(out, self._space_low, self._space_high, out=out)

@@ -245,11 +245,17 @@ def _steady(force: float, linear: float, quadratic: float) -> float:
     return (-linear + math.sqrt(linear * linear + 4 * quadratic * force)) / (2 * quadratic)
 
 
+MOUNT = Rule(ge=-180, le=180, unit="deg")
+MAX_BEAMS = 64
+
+
 @dataclasses.dataclass(frozen=True)
 class SonarParams:
-    """Four-beam ultrasonic ranging (Sec. 2.3); see ``conf/sonar/us1000.yaml`` for the values."""
+    """Ultrasonic ranging (Sec. 2.3): one beam per ``mount_deg`` entry, four by default (see
+    ``conf/sonar/us1000.yaml`` for the values; ``sandbox.sonar`` for what another count of
+    beams means to the observation)."""
 
-    mount_deg: tuple[float, ...] = ruled(ge=-180, le=180, unit="deg", length=4)
+    mount_deg: tuple[float, ...]  # 1 to MAX_BEAMS angles, each checked by MOUNT
     max_range_m: float = ruled(gt=0, le=100, unit="m")
     min_range_m: float = ruled(ge=0, le=100, unit="m")
     aperture_deg: float = ruled(ge=0, lt=180, unit="deg")
@@ -260,17 +266,27 @@ class SonarParams:
     period_s: float = ruled(gt=0, le=10, unit="s")
 
     def __post_init__(self) -> None:
-        if isinstance(self.mount_deg, list | tuple) and len(self.mount_deg) != 4:
-            raise ConfigError(
-                f"sonar.mount_deg={show(list(self.mount_deg))} must give four beams "
-                "(L1, L2, R1, R2: the observation's layout)"
-            )
+        object.__setattr__(self, "mount_deg", _beams(self.mount_deg))
         validate(self, "sonar")
         if not self.min_range_m < self.max_range_m:
             raise ConfigError(
                 f"sonar.min_range_m={self.min_range_m:g} must be in "
                 f"[0, max_range_m={self.max_range_m:g}) (m)"
             )
+
+
+def _beams(value: Any) -> tuple[float, ...]:
+    """``sonar.mount_deg`` as a tuple of 1 to ``MAX_BEAMS`` checked angles, or a one-line
+    ``ConfigError``."""
+    allowed = f"a list of 1 to {MAX_BEAMS} beam angles, each {MOUNT.describe()}"
+    if isinstance(value, str | bytes | Mapping) or not hasattr(value, "__len__"):
+        raise ConfigError(f"sonar.mount_deg={show(value)} must be {allowed}")
+    if not 1 <= len(value) <= MAX_BEAMS:
+        raise ConfigError(f"sonar.mount_deg={show(list(value))} must be {allowed}")
+    try:
+        return tuple(MOUNT.check(v, "sonar.mount_deg") for v in value)
+    except ConfigError:
+        raise ConfigError(f"sonar.mount_deg={show(list(value))} must be {allowed}") from None
 
 
 @dataclasses.dataclass(frozen=True)

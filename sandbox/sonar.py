@@ -1,4 +1,5 @@
-"""Four-beam ultrasonic ranging on the hull ring (Sec. 2.3 of the paper).
+"""Ultrasonic ranging on the hull ring (Sec. 2.3 of the paper): the first sensor of
+``sandbox.sensors``, carried by every robot.
 
 Each beam is a fan of rays across its aperture; it reads the distance from the hull ring to the
 first echo of any of its rays, so an obstacle off the beam axis but inside the cone is seen.
@@ -6,6 +7,13 @@ An echo is lost when the surface is hit more obliquely than ``max_incidence_deg`
 clipped to [min_range, max_range] (max_range means no echo), carry seeded Gaussian noise and
 dropouts, and are sampled every ``period_s`` and held in between, as a real ranger polled at
 100 ms would be.
+
+The paper's sonar has four beams, and so does the default (``conf/sonar/us1000.yaml``): they
+are the contract's L1, L2, R1, R2 at observation indices 0-3. A sonar of any other number of
+beams reads one field per beam, B1..Bn in ``mount_deg`` order, at indices 0..n-1; the target
+and motion fields follow them, so they move with n, and the env's ``observation_fields`` names
+every index. The controllers written for the four beams refuse such a sonar
+(``require_four_beams``).
 """
 
 from __future__ import annotations
@@ -14,18 +22,40 @@ import math
 
 import numpy as np
 
-from sandbox import raycast
-from sandbox.params import SonarParams
+from sandbox import contract, raycast
+from sandbox.params import ConfigError, RobotParams, SonarParams, show
 
-BEAMS = ("L1", "L2", "R1", "R2")
+BEAMS = tuple(field.name for field in contract.BEAMS)
+
+
+def beam_fields(params: SonarParams) -> tuple[contract.Field, ...]:
+    """The observation fields of a sonar: the contract's four, or one per beam, B1..Bn."""
+    if len(params.mount_deg) == len(contract.BEAMS):
+        return contract.BEAMS
+    beam = contract.BEAMS[0]  # every beam's unit, bounds and scale
+    return tuple(
+        beam._replace(name=f"B{k + 1}", meaning=f"sonar beam {k + 1} ({mount:+g} deg from the bow)")
+        for k, mount in enumerate(params.mount_deg)
+    )
+
+
+def require_four_beams(params: SonarParams, who: str) -> None:
+    """A one-line ``ConfigError`` unless the sonar has the contract's four beams, for ``who``,
+    a controller that reads them as L1, L2, R1, R2."""
+    if len(params.mount_deg) != len(contract.BEAMS):
+        raise ConfigError(
+            f"sonar.mount_deg={show(list(params.mount_deg))} gives {len(params.mount_deg)} "
+            f"beam(s); {who} reads four (L1, L2, R1, R2)"
+        )
 
 
 class Sonar:
-    """Samples, corrupts and holds the readings of every robot's beams."""
+    """Samples, corrupts and holds the readings of every robot's beams (a ``Sensor``)."""
 
-    def __init__(self, params: SonarParams, hull_radius_m: float, rng: np.random.Generator):
+    def __init__(self, params: SonarParams, robot: RobotParams, rng: np.random.Generator):
         self.params = params
-        self.hull_radius = hull_radius_m
+        self.fields = beam_fields(params)
+        self.hull_radius = robot.radius_m
         self.rng = rng
         self.mounts = np.radians(np.asarray(params.mount_deg, dtype=float))
         half = math.radians(params.aperture_deg) / 2
@@ -34,6 +64,15 @@ class Sonar:
         self.cos_min = math.cos(math.radians(inc)) if inc is not None else -1.0
         self.readings = np.empty((0, len(self.mounts)))
         self._next_sample_s = 0.0
+
+    @property
+    def values(self) -> np.ndarray:
+        """The held readings, (n_robots, n_beams) metres: the ``Sensor`` view."""
+        return self.readings
+
+    def refresh(self, world) -> None:
+        """Sample the beams in ``world`` if a sample is due (``Sensor.refresh``)."""
+        self.update(world.time_s, world.poses, world.circles, world.segments)
 
     def true_ranges(
         self, poses: np.ndarray, circles: np.ndarray, segments: np.ndarray

@@ -3,8 +3,9 @@
 One call to ``World.step`` advances one control period (0.1 s, the sonar interval, by default)
 in ``substeps`` physics steps. In each sub-step every robot gets the force and torque that
 integrate its hydrodynamics exactly (``sandbox.hydro``), moving obstacles follow their scripts
-as kinematic bodies, and pymunk resolves the rigid contacts. After the period the sonar is
-sampled and every robot's clearance is measured with compiled kernels (``sandbox.raycast``).
+as kinematic bodies, and pymunk resolves the rigid contacts. After the period the sensors (the
+sonar and any others, ``sandbox.sensors``) are refreshed and every robot's clearance is
+measured with compiled kernels (``sandbox.raycast``).
 
 ``forcing="batched"`` reads every body's state in one ``pymunk.batch`` call, computes all
 robots' forces in one kernel and writes them back in one call, a fixed cost of a few
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pymunk
@@ -28,6 +30,9 @@ from sandbox.motion import Script
 from sandbox.params import RobotParams, SonarParams
 from sandbox.shapes import Circle, Obstacle, Rect
 from sandbox.sonar import Sonar
+
+if TYPE_CHECKING:
+    from sandbox.sensors import Mount, Sensor
 
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
@@ -94,6 +99,7 @@ class World:
         collision_slop_m: float = 0.001,
         solver_iterations: int = 20,
         forcing: str = "auto",
+        sensors: Sequence[Mount] = (),
     ):
         if forcing not in FORCING:
             raise ValueError(f"forcing={forcing!r} must be one of {FORCING}")
@@ -129,7 +135,13 @@ class World:
         self.contacts: list[Contact] = []
         self.energy_j = np.zeros(len(self.bodies))
         self.space.on_collision(ROBOT, None, begin=self._on_begin)
-        self.sonar = Sonar(sonar, robot.radius_m, np.random.default_rng(seed))
+        # Every robot carries the sonar and the ``sensors`` (sandbox.sensors), each with its own
+        # random stream, so that adding a sensor leaves the others' readings as they were.
+        self.sonar = Sonar(sonar, robot, np.random.default_rng(seed))
+        self.sensors: list[Sensor] = [self.sonar]
+        for k, mount in enumerate(sensors, start=1):
+            stream = np.random.SeedSequence(seed, spawn_key=(k,))
+            self.sensors.append(mount.build(robot, np.random.default_rng(stream)))
         self._states = BodyStates(self.space, self.bodies + self.movers)
         self._columns = self._states.columns[STATE_COLUMNS]
         self._sync()
@@ -246,13 +258,14 @@ class World:
         return np.array(rows).reshape(n, 6), np.array(movers).reshape(m, 2)
 
     def _sync(self) -> None:
-        """Refresh the state arrays, the sonar and the clearances after a change of state."""
+        """Refresh the state arrays, the sensors and the clearances after a change of state."""
         self.robot_states, movers = self._read_states()  # robot_states: x, y, psi, vx, vy, r
         self.poses = self.robot_states[:, :3]
         m0, m = self._n_static, len(self.movers)
         self.circles[m0 : m0 + m, :2] = movers
         self.circles[m0 + m :, :2] = self.poses[:, :2]
-        self.sonar.update(self.time_s, self.poses, self.circles, self.segments)
+        for sensor in self.sensors:
+            sensor.refresh(self)
         self.clearance = raycast.clearance(
             self.poses[:, :2], self.robot.radius_m, self.circles, self.segments
         )

@@ -191,7 +191,7 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
         ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a finite"),
         ({"scenario": "front", "obstacles": [{"circle": [1, 1]}]}, "must be {circle: [x, y, r]}"),
         ({"scenario": "front", "target": [2.25, 0.95]}, "target=[2.25, 0.95] is outside"),
-        ({"scenario": "front", "sonar": {"mount_deg": [90]}}, "must give four beams"),
+        ({"scenario": "front", "sonar": {"mount_deg": []}}, "sonar.mount_deg=[] must be a list of 1"),
         ({"scenario": "front", "render_mode": "ascii"}, "render_mode='ascii' must be one of"),
         ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be a whole number in"),
         ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),
