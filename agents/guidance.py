@@ -11,6 +11,7 @@ from agents.base import Controller
 from agents.pilot import Pilot
 from sandbox import contract
 from sandbox.params import robot_from, sonar_from
+from sandbox.sonar import require_four_beams
 
 
 def safety_distances_m(
@@ -54,7 +55,9 @@ class GuidanceController(Controller):
         self.pilot = Pilot(params, **pilot)
         self.top_speed_m_s = params.top_speed_m_s
         self.hull_radius_m = params.radius_m
-        self.max_range = sonar_from(sonar).max_range_m
+        sonar_params = sonar_from(sonar)
+        require_four_beams(sonar_params, type(self).__name__)
+        self.max_range = sonar_params.max_range_m
         self.ignore_beyond_target = ignore_beyond_target
 
     def sonar(self, obs: np.ndarray) -> list[float]:

@@ -6,6 +6,8 @@ defaults:
   - env: default                 # episode length, stepping, arrival tolerance (conf/env)
   - robot: sur                   # the SUR's hydrodynamics and jets (conf/robot)
   - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
+  - sensor: [sonar]              # what the robots carry (conf/sensor): sensor=[sonar,compass] adds
+                                 # a heading compass after observation index 8
   - scenario: random             # front | side | random | multi (conf/scenario)
   - agent: fuzzy                 # fuzzy | basic | apf | random | learned | orca | external
   - reading: paper               # how the paper's conflicting sentences are read (conf/reading):

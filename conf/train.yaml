@@ -5,6 +5,8 @@ defaults:
   - env: default                 # episode length, stepping, reward weights (conf/env)
   - robot: sur                   # the SUR's hydrodynamics and jets (conf/robot)
   - sonar: us1000                # the four rangers (conf/sonar)
+  - sensor: [sonar]              # what the robots carry (conf/sensor): sensor=[sonar,compass] adds
+                                 # a heading compass after observation index 8
   - scenario: multi              # the arena to learn in (conf/scenario)
   - train: ppo                   # the learner and its hyperparameters (conf/train)
   - hydra: default               # results folders (conf/hydra/default.yaml)

@@ -101,8 +101,8 @@ EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.
 
 def env_kwargs(cfg: DictConfig, scenario: str) -> dict[str, Any]:
     """``sandbox.parallel_env``'s keyword arguments for the condition: the composed scenario
-    under its name ``scenario`` with the top-level overrides, robot, sonar and episode
-    settings; a null value keeps the default."""
+    under its name ``scenario`` with the top-level overrides, robot, sonar, the sensors
+    (``conf/sensor``) and episode settings; a null value keeps the default."""
     plain = OmegaConf.to_container(cfg, resolve=True)
     episode = {key: value for key, value in plain["env"].items() if value is not None}
     return {
@@ -110,6 +110,7 @@ def env_kwargs(cfg: DictConfig, scenario: str) -> dict[str, Any]:
         **{key: plain[key] for key in OVERRIDES},
         "robot": plain["robot"],
         "sonar": plain["sonar"],
+        "sensors": plain.get("sensor", {}),
         **episode,
     }
 
