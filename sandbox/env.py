@@ -214,6 +214,7 @@ class SURParallelEnv(ParallelEnv):
         low, high, scale = (np.array(c, np.float64) for c in contract.bounds(quantities, fields))
         index = {field.name: k for k, field in enumerate(fields)}
         self._columns = columns(index, [field.name for field in self.world.sonar.fields])
+        self._distance_column = index["DISTANCE"]
         self._extra = []  # the other sensors' columns, each a slice
         start = len(self.world.sonar.fields) + len(contract.NAVIGATION)
         for sensor in self.world.sensors[1:]:
@@ -291,8 +292,7 @@ class SURParallelEnv(ParallelEnv):
         self._contacts_seen = 0
         self._contact_counts = [0] * len(self.possible_agents)
         self._reached = [False] * len(self.possible_agents)
-        obs = self._observe()
-        self._distance = obs[:, contract.DISTANCE].tolist()
+        obs, self._distance = self._observe()
         if self._renderer is not None:
             self._renderer.reset()
         return (
@@ -332,9 +332,8 @@ class SURParallelEnv(ParallelEnv):
             raise ValueError(f"step(): no action for live agent(s) {missing}")
         world = self.world
         world.step(surge, yaw)
-        obs = self._observe()
+        obs, distance = self._observe()
         new_contacts = self._count_new_contacts()
-        distance = obs[:, contract.DISTANCE].tolist()
         w = self.weights
         per_step = w["time_per_s"] * self.period_s
         touching = (world.clearance < self._slop_m).tolist()
@@ -375,17 +374,20 @@ class SURParallelEnv(ParallelEnv):
         self._contacts_seen = len(contacts)
         return counts
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self) -> tuple[np.ndarray, list[float]]:
+        """Every robot's observation row, and its distance to its target (m), taken before
+        ``normalize_obs`` scales it: arrival and the progress reward are in metres."""
         world = self.world
         out = np.empty((len(self.possible_agents), len(self.observation_fields)), np.float32)
         low, high = self._obs_low, self._obs_high
         observe(world.robot_states, self._targets, world.readings, low, high, self._columns, out)
         for sensor, cols in zip(world.sensors[1:], self._extra, strict=True):
             np.clip(sensor.values, low[cols], high[cols], out=out[:, cols])
+        distance = out[:, self._distance_column].tolist()
         if self.normalize_obs:
             out *= self._obs_inverse_scale
             np.clip(out, self._space_low, self._space_high, out=out)
-        return out
+        return out, distance
 
     def _info(self, i: int) -> dict[str, Any]:
         x, y, psi = self.world.poses[i].tolist()

@@ -191,7 +191,10 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
         ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a finite"),
         ({"scenario": "front", "obstacles": [{"circle": [1, 1]}]}, "must be {circle: [x, y, r]}"),
         ({"scenario": "front", "target": [2.25, 0.95]}, "target=[2.25, 0.95] is outside"),
-        ({"scenario": "front", "sonar": {"mount_deg": []}}, "sonar.mount_deg=[] must be a list of 1"),
+        (
+            {"scenario": "front", "sonar": {"mount_deg": []}},
+            "sonar.mount_deg=[] must be a list of 1",
+        ),
         ({"scenario": "front", "render_mode": "ascii"}, "render_mode='ascii' must be one of"),
         ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be a whole number in"),
         ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),
@@ -212,3 +215,23 @@ def test_rendered_frame_has_the_configured_size_and_changes_when_a_robot_moves()
     for _ in range(20):
         env.step({"sur_0": [1.0, 0.0]})
     assert (env.render() != first).any()
+
+
+def test_normalize_obs_scales_the_observation_and_nothing_else():
+    # The same actions (steering at the target, found on the unscaled run) in both envs: the
+    # arrival and the progress reward are in metres whether or not observations are scaled.
+    plain = sandbox.parallel_env(scenario="front")
+    scaled = sandbox.parallel_env(scenario="front", normalize_obs=True)
+    (obs, _), (obs_scaled, _) = plain.reset(seed=2), scaled.reset(seed=2)
+    for _ in range(2000):
+        yaw = min(max(2.0 * float(obs["sur_0"][contract.ALPHA]), -1.0), 1.0)
+        action = {"sur_0": [0.6, yaw]}
+        obs, rewards, terms, *_ = plain.step(action)
+        obs_scaled, rewards_scaled, terms_scaled, *_ = scaled.step(action)
+        assert (rewards_scaled, terms_scaled) == (rewards, terms)
+        physical, bound = obs_scaled["sur_0"] * scaled.obs_scale, scaled.obs_scale
+        expected = np.clip(obs["sur_0"], -bound, bound)  # scaled values are clipped to [-1, 1]
+        np.testing.assert_allclose(physical, expected, rtol=1e-6, atol=1e-6)
+        if not plain.agents:
+            break
+    assert terms["sur_0"] and not scaled.agents  # both arrived, at the same step
