@@ -52,6 +52,8 @@ def require_four_beams(params: SonarParams, who: str) -> None:
 class Sonar:
     """Samples, corrupts and holds the readings of every robot's beams (a ``Sensor``)."""
 
+    params_type = SonarParams
+
     def __init__(self, params: SonarParams, robot: RobotParams, rng: np.random.Generator):
         self.params = params
         self.fields = beam_fields(params)
