@@ -215,6 +215,7 @@ class SURParallelEnv(ParallelEnv):
         index = {field.name: k for k, field in enumerate(fields)}
         self._columns = columns(index, [field.name for field in self.world.sonar.fields])
         self._distance_column = index["DISTANCE"]
+        self._obs_shape = (len(self.possible_agents), len(fields))
         self._extra = []  # the other sensors' columns, each a slice
         start = len(self.world.sonar.fields) + len(contract.NAVIGATION)
         for sensor in self.world.sensors[1:]:
@@ -378,11 +379,12 @@ class SURParallelEnv(ParallelEnv):
         """Every robot's observation row, and its distance to its target (m), taken before
         ``normalize_obs`` scales it: arrival and the progress reward are in metres."""
         world = self.world
-        out = np.empty((len(self.possible_agents), len(self.observation_fields)), np.float32)
+        out = np.empty(self._obs_shape, np.float32)
         low, high = self._obs_low, self._obs_high
         observe(world.robot_states, self._targets, world.readings, low, high, self._columns, out)
-        for sensor, cols in zip(world.sensors[1:], self._extra, strict=True):
-            np.clip(sensor.values, low[cols], high[cols], out=out[:, cols])
+        if self._extra:
+            for sensor, cols in zip(world.sensors[1:], self._extra, strict=True):
+                np.clip(sensor.values, low[cols], high[cols], out=out[:, cols])
         distance = out[:, self._distance_column].tolist()
         if self.normalize_obs:
             out *= self._obs_inverse_scale
