@@ -4,6 +4,7 @@ number of beams, bad settings get one-line errors, and ``conf/sensor`` composes 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -15,7 +16,6 @@ import agents
 import sandbox
 from experiments import job
 from sandbox import contract, sensors
-from sandbox.compass import Compass
 from sandbox.params import ConfigError, config_names, load_yaml, sonar_params
 from sandbox.shapes import Rect
 from tests.worlds import lone_robot
@@ -199,18 +199,25 @@ def test_clashing_field_names_are_refused():
         sensors.observation_fields([world.sonar, compass, compass])
 
 
-def test_every_sensor_config_names_a_class_that_follows_the_protocol():
-    for name in config_names("sensor"):
-        if name == sensors.SONAR:
-            assert load_yaml("sensor", name) == {"sonar": {}}
-            continue
+def follows_the_protocol(sensor, world) -> None:
+    """``sensor`` has what ``sandbox.sensors.Sensor`` asks, and its refresh fills ``values``."""
+    assert dataclasses.is_dataclass(sensor.params_type)
+    assert sensor.fields and all(isinstance(f, contract.Field) for f in sensor.fields)
+    sensor.refresh(world)
+    assert sensor.values.shape == (len(world.bodies), len(sensor.fields))
+    assert np.isfinite(sensor.values).all()
+
+
+def test_the_sonar_and_every_conf_sensor_follow_the_protocol():
+    world = lone_robot()
+    follows_the_protocol(world.sonar, world)
+    assert world.sensors[0] is world.sonar
+    assert load_yaml("sensor", sensors.SONAR) == {"sonar": {}}  # its parameters: conf/sonar
+    others = [name for name in config_names("sensor") if name != sensors.SONAR]
+    assert "compass" in others
+    for name in others:
         (mount,) = sensors.configure(["sonar", name])
-        world = lone_robot()
-        sensor = mount.build(world.robot, np.random.default_rng(0))
-        sensor.refresh(world)
-        assert sensor.values.shape == (1, len(sensor.fields)) and sensor.fields
-        assert all(isinstance(field, contract.Field) for field in sensor.fields)
-    assert isinstance(mount.kind, type) and mount.kind is Compass
+        follows_the_protocol(mount.build(world.robot, np.random.default_rng(0)), world)
 
 
 def test_conf_sensor_composes_with_hydra_and_reaches_the_env():
