@@ -81,8 +81,8 @@ def configure(value: Choice | None) -> tuple[Mount, ...]:
         raise ConfigError(f"sensors={show(names)} lists {repeated} more than once")
     if SONAR not in names:
         raise ConfigError(
-            f"sensors={show(names)} must include {SONAR!r}: its beams are observation "
-            "indices 0-3, which every controller relies on"
+            f"sensors={show(names)} must include {SONAR!r}: every robot carries it, and its "
+            "beams lead the observation (indices 0-3 with the default four)"
         )
     mounts = []
     for name, overrides in entries:
