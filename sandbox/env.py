@@ -177,8 +177,8 @@ class SURParallelEnv(ParallelEnv):
         # A trial layout checks the config now and tells how many robots there are.
         self.world = self._make_world(np.random.default_rng(0))
         self._check_layout(self.world.spec)
+        # Every observation index's field (sandbox.contract.Field), in order.
         self.observation_fields = observation_fields(self.world.sensors)
-        """Every observation index's field (``sandbox.contract.Field``), in order."""
         n = len(self.world.bodies)
         self.possible_agents = [f"sur_{i}" for i in range(n)]
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
