@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 from omegaconf import OmegaConf
-from pettingzoo.test import parallel_api_test
+from pettingzoo.test import api_test, parallel_api_test
 
 import agents
 import sandbox
@@ -113,8 +113,9 @@ def test_normalized_observations_stay_inside_the_space_with_a_compass():
     np.testing.assert_array_equal(env.obs_scale[HEADING], [1, 1])
 
 
-def test_pettingzoo_parallel_api_with_a_compass():
+def test_pettingzoo_parallel_and_aec_api_with_a_compass():
     parallel_api_test(sandbox.parallel_env(scenario="multi", sensors=COMPASS), num_cycles=200)
+    api_test(sandbox.env(scenario="multi", sensors=COMPASS), num_cycles=50)
 
 
 def test_a_one_beam_sonar_reads_the_gap_to_a_wall_ahead():
