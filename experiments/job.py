@@ -103,13 +103,15 @@ EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.
 def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
     """``sandbox.parallel_env``'s keyword arguments for the condition, all as composed: the
     scenario with the top-level overrides (null keeps the scenario's value), the robot, the
-    sonar and every episode setting (``max_time_s`` null: the scenario's own)."""
+    sonar, the sensors (``conf/sensor``) and every episode setting (``max_time_s`` null: the
+    scenario's own)."""
     plain = OmegaConf.to_container(cfg, resolve=True)
     return {
         "scenario": plain["scenario"],
         **{key: plain[key] for key in OVERRIDES},
         "robot": plain["robot"],
         "sonar": plain["sonar"],
+        "sensors": plain.get("sensor", {}),
         **plain["env"],
     }
 
