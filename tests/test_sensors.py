@@ -233,7 +233,7 @@ def test_conf_sensor_composes_with_hydra_and_reaches_the_env():
     assert (
         OmegaConf.to_container(train.sensor)["compass"] == load_yaml("sensor", "compass")["compass"]
     )
-    kwargs = job.env_kwargs(carried, "front")
+    kwargs = job.env_kwargs(carried)
     env = sandbox.parallel_env(**kwargs)
     assert env.observation_space("sur_0").shape == (11,)
     (mount,) = sensors.configure(kwargs["sensors"])
