@@ -9,6 +9,8 @@ statistics, then take the policy's mean action (deterministic). A checkpoint is 
 a one-line error, when it is missing or when its observation size or scales do not fit the
 condition's robot and sonar (a policy trained on a 0.8 m sonar has never seen a 1.2 m reading).
 The tank diagonal that scaled the target distance is the training arena's, kept as trained.
+A policy trained with extra sensors (``conf/sensor``) reads their fields after index 8: the
+env must carry them in the same order; fields beyond the policy's are left out.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import numpy as np
 from agents.base import Controller
 from sandbox import contract
 from sandbox.params import ConfigError, robot_from, sonar_from
+from sandbox.sonar import require_four_beams
 
 FILES = ("policy.zip", "vecnormalize.pkl", "checkpoint.json")
 
@@ -74,7 +77,10 @@ class LearnedController(Controller):
             )
         self.checkpoint = str(checkpoint)
         self.policy, self.normalization, meta = load(self.checkpoint)
-        self._check(meta, robot_from(robot), sonar_from(sonar))
+        sonar_params = sonar_from(sonar)
+        require_four_beams(sonar_params, type(self).__name__)
+        self._check(meta, robot_from(robot), sonar_params)
+        self.obs_size = int(meta["obs_size"])
         scale = np.asarray(meta["obs_scale"], dtype=np.float32)
         self.scale = scale if meta["normalize_obs"] else None
 
@@ -87,10 +93,11 @@ class LearnedController(Controller):
             "vecnormalize.pkl": int(np.prod(self.normalization.obs_rms.mean.shape)),
         }
         for part, size in sizes.items():
-            if size != contract.OBS_SIZE:
+            if size != sizes["checkpoint.json"] or size < contract.OBS_SIZE:
                 raise ConfigError(
-                    f"{where}: its {part} takes observations of size {size}, the env gives "
-                    f"{contract.OBS_SIZE}"
+                    f"{where}: its {part} takes observations of size {size} and its "
+                    f"checkpoint.json says {sizes['checkpoint.json']}: they must agree, and be "
+                    f"at least {contract.OBS_SIZE}"
                 )
         if not meta["normalize_obs"]:
             return
@@ -125,8 +132,14 @@ class LearnedController(Controller):
         return actions
 
     def decide(self, observations: np.ndarray) -> np.ndarray:
-        """Actions (n, 2) of this controller's policy for observations (n, 9 or more)."""
-        obs = np.asarray(observations, dtype=np.float32)[:, : contract.OBS_SIZE]
+        """Actions (n, 2) of this controller's policy for observations (n, its size or more)."""
+        obs = np.asarray(observations, dtype=np.float32)
+        if obs.shape[1] < self.obs_size:
+            raise ConfigError(
+                f"checkpoint={self.checkpoint!r} takes observations of size {self.obs_size}, "
+                f"the env gives {obs.shape[1]}: carry the sensors it was trained with (sensor=)"
+            )
+        obs = obs[:, : self.obs_size]
         if self.scale is not None:
             obs = np.clip(obs / self.scale, -1.0, 1.0)
         obs = self.normalization.normalize_obs(obs).astype(np.float32)

@@ -32,7 +32,6 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from experiments import cli, job
-from sandbox import contract
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -180,7 +179,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         robots = venv.num_envs // n_envs
         model, venv = make_model(cfg, venv, seed)
         meta = {
-            "obs_size": contract.OBS_SIZE,
+            "obs_size": int(venv.observation_space.shape[0]),
             "normalize_obs": bool(kwargs.get("normalize_obs", False)),
             "obs_scale": [float(x) for x in scale],
             "scenario": scenario,

@@ -107,13 +107,23 @@ def test_a_checkpoint_for_another_observation_is_refused(checkpoint, tmp_path):
         def step(self, action):
             return np.zeros(10, np.float32), 0.0, True, False, {}
 
-    venv = VecNormalize(DummyVecEnv([Ten]))
-    PPO("MlpPolicy", venv, n_steps=8, batch_size=8, device="cpu").save(tmp_path / "policy.zip")
-    venv.save(tmp_path / "vecnormalize.pkl")
     meta = json.loads((checkpoint / "checkpoint.json").read_text())
-    (tmp_path / "checkpoint.json").write_text(json.dumps({**meta, "obs_size": 10}))
+    for folder, size in (("nine", 9), ("ten", 10)):  # checkpoint.json's size, the policy's is 10
+        venv = VecNormalize(DummyVecEnv([Ten]))
+        PPO("MlpPolicy", venv, n_steps=8, batch_size=8, device="cpu").save(
+            tmp_path / folder / "policy.zip"
+        )
+        venv.save(tmp_path / folder / "vecnormalize.pkl")
+        text = json.dumps({**meta, "obs_size": size, "normalize_obs": False})
+        (tmp_path / folder / "checkpoint.json").write_text(text)
+    with pytest.raises(
+        ConfigError, match=r"policy takes observations of size 10 and its checkpoint\.json says 9"
+    ):
+        LearnedController(str(tmp_path / "nine"))  # its parts disagree
+    ten = LearnedController(str(tmp_path / "ten"))  # one sensor field more: for an env with it
+    assert ten.decide(np.zeros((2, 11), np.float32)).shape == (2, 2)
     with pytest.raises(ConfigError, match="observations of size 10, the env gives 9"):
-        LearnedController(str(tmp_path))
+        ten.decide(np.zeros((2, 9), np.float32))
     with pytest.raises(ConfigError, match=r"sonar range \(m\) of 0\.8, this condition has 1\.2"):
         LearnedController(str(checkpoint), sonar={"max_range_m": 1.2})
 
