@@ -45,6 +45,7 @@ lint: $(DEV_STAMP)
 bench: $(DEV_STAMP)
 	$(PY) -m pip install --quiet -e ".[dev,bench]"
 	$(PY) benchmarks/world_step.py
+	$(PY) benchmarks/against_revision.py
 	$(PY) benchmarks/env_step.py
 	$(PY) benchmarks/compile_times.py
 	$(PY) benchmarks/agents.py

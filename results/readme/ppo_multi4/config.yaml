@@ -3,6 +3,7 @@ env:
   substeps: 5
   collision_slop_m: 0.001
   solver_iterations: 20
+  forcing: auto
   max_time_s: null
   arrival_tolerance_m: 0.05
   terminate_on_collision: false
@@ -44,7 +45,10 @@ sonar:
   noise_std_m: 0.0
   dropout_prob: 0.0
   period_s: 0.1
+sensor:
+  sonar: {}
 scenario:
+  name: multi
   builder: ring
   robots: 4
   ring_radius_m: 1.4
