@@ -14,7 +14,6 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from scipy import ndimage
 
 from sandbox.params import ConfigError, Rule, ruled, show, validate
 from sandbox.shapes import Circle, Obstacle, Rect
@@ -87,6 +86,8 @@ def is_solvable(
     cell_m: float = 0.02,
 ) -> bool:
     """True when every (start, target) pair is joined by free space for a disc of ``radius``."""
+    from scipy import ndimage  # here, not at the top: it is a quarter of `import sandbox`
+
     free, xs, ys = free_space(obstacles, bounds, radius, cell_m)
     labels, _ = ndimage.label(free)
 
