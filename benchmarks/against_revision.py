@@ -59,7 +59,13 @@ class Revision:
     """A child process that runs the benchmark on revision ``rev``'s sandbox."""
 
     def __init__(self, rev: str, folder: Path):
-        archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True)
+        archive = subprocess.run(["git", "archive", rev], capture_output=True)
+        if archive.returncode:
+            why = archive.stderr.decode().strip().splitlines()[-1:] or ["git failed"]
+            raise SystemExit(
+                f"error: cannot extract revision {rev} ({why[0]}); a shallow clone "
+                "needs `git fetch --unshallow`"
+            )
         subprocess.run(["tar", "-x", "-C", str(folder)], input=archive.stdout, check=True)
         env = {**os.environ, "PYTHONPATH": str(folder)}
         self.child = subprocess.Popen(
