@@ -133,6 +133,7 @@ class World:
         robot_rows = [(*r.start, robot.radius_m, float(i)) for i, r in enumerate(spec.robots)]
         self.circles = np.array(static + mover_rows + robot_rows, dtype=float).reshape(-1, 4)
         self.contacts: list[Contact] = []
+        self._interrupted = False
         self.energy_j = np.zeros(len(self.bodies))
         self.space.on_collision(ROBOT, None, begin=self._on_begin)
         # Every robot carries the sonar and the ``sensors`` (sandbox.sensors), each with its own
@@ -200,10 +201,15 @@ class World:
     def _on_begin(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data) -> None:
         # pymunk calls this wildcard handler once per robot shape in the pair, with that robot
         # first: a robot-robot touch therefore yields one record for each of the two robots.
-        a, b = arbiter.shapes
-        (_, robot), (kind, other) = self._labels[a], self._labels[b]
-        closing = abs((a.body.velocity - b.body.velocity).dot(arbiter.normal))
-        self.contacts.append(Contact(self.time_s, robot, KIND[kind], other, closing))
+        # It runs inside pymunk's C step, which no exception can cross: a Ctrl-C arriving here
+        # would be printed and lost, so it is held and raised when the control step ends.
+        try:
+            a, b = arbiter.shapes
+            (_, robot), (kind, other) = self._labels[a], self._labels[b]
+            closing = abs((a.body.velocity - b.body.velocity).dot(arbiter.normal))
+            self.contacts.append(Contact(self.time_s, robot, KIND[kind], other, closing))
+        except KeyboardInterrupt:
+            self._interrupted = True
 
     # -- stepping ---------------------------------------------------------------------------
     def step(self, surge_n: Sequence[float], yaw_nm: Sequence[float]) -> None:
@@ -224,6 +230,9 @@ class World:
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
         run(surge, yaw)
         self._sync()
+        if self._interrupted:  # a Ctrl-C that landed in a contact callback (_on_begin)
+            self._interrupted = False
+            raise KeyboardInterrupt
 
     def _run_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
         """The physics sub-steps, every robot's forcing in one kernel call each."""

@@ -83,3 +83,20 @@ def test_clearance_is_the_gap_to_the_nearest_surface():
     assert world.clearance[0] == pytest.approx(0.75 - 0.4 - R)  # box top face: 0.195 m
     world = lone_robot(bounds=TANK, start=(0.3, 1.0), obstacles=obstacles)
     assert world.clearance[0] == pytest.approx(0.3 - R)  # left wall
+
+
+def test_a_ctrl_c_during_a_contact_callback_is_raised_when_the_step_ends(capfd):
+    # pymunk runs the contact callback inside its C step, where an exception is printed and
+    # dropped: the world must hold a Ctrl-C caught there and raise it after the step.
+    class Interrupting(list):
+        def append(self, contact):
+            raise KeyboardInterrupt
+
+    world = lone_robot(bounds=TANK, start=(2.2, 1.0))
+    world.contacts = Interrupting()
+    with pytest.raises(KeyboardInterrupt):
+        for _ in range(100):  # into the wall, 0.145 m away
+            world.step([P.max_surge_n], [0.0])
+    assert "Exception ignored" not in capfd.readouterr().err
+    world.contacts = []
+    world.step([0.0], [0.0])  # the interrupt is not raised twice
