@@ -306,7 +306,7 @@ class SonarParams:
     max_incidence_deg: float | None = ruled(gt=0, le=90, unit="deg", optional=True)
     noise_std_m: float = ruled(ge=0, le=10, unit="m")
     dropout_prob: float = ruled(ge=0, lt=1)
-    period_s: float = ruled(gt=0, le=10, unit="s")
+    period_s: float = ruled(ge=1e-3, le=10, unit="s")  # a ping's echo takes ~1 ms in water
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mount_deg", _beams(self.mount_deg))

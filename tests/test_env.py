@@ -197,6 +197,10 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
         ),
         ({"scenario": "front", "render_mode": "ascii"}, "render_mode='ascii' must be one of"),
         ({"scenario": "front", "sonar": {"rays": 0}}, "sonar.rays=0 must be a whole number in"),
+        (  # a period this short would have the sonar count its missed samples for ever
+            {"scenario": "front", "sonar": {"period_s": 1e-300}},
+            "sonar.period_s=1e-300 must be a finite number in [0.001, 10] (s)",
+        ),
         ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),
     ],
 )
