@@ -25,8 +25,6 @@ import numpy as np
 from sandbox import contract, raycast
 from sandbox.params import ConfigError, RobotParams, SonarParams, show
 
-BEAMS = tuple(field.name for field in contract.BEAMS)
-
 
 def beam_fields(params: SonarParams) -> tuple[contract.Field, ...]:
     """The observation fields of a sonar: the contract's four, or one per beam, B1..Bn."""
