@@ -3,9 +3,9 @@
 For every robot count (1, 4, 16, 64, 128) and static obstacle count (0, 30, 200) it builds the
 same world twice, with ``forcing="batched"`` and with ``forcing="python"`` (the reference), and
 steps the two in alternating rounds, so that both see the same load on the machine. It prints
-robot-steps/s of each (per CPU second, the median of the rounds), their ratio, and which of the two
-``forcing="auto"``, the default, takes. A world step is the full control period: mover
-scripts, 5 physics sub-steps with hydrodynamics, 4 x 7-ray sonar and clearance.
+robot-steps/s of each (per CPU second, the median of the rounds) and their ratio. A world step is
+the full control period: mover scripts, 5 physics sub-steps with hydrodynamics, 4 x 7-ray sonar
+and clearance.
 
 The world: robots in the cells of a 1 m grid with random headings, at half thrust and a tenth
 of the yaw moment (so they circle, meet and touch), in a tank of at least 6 m x 5 m; the
@@ -32,7 +32,7 @@ OBSTACLES = (0, 30, 200)
 
 
 def build(
-    n_robots: int, n_obstacles: int = 30, forcing: str | None = "auto", seed: int = 0
+    n_robots: int, n_obstacles: int = 30, forcing: str | None = "batched", seed: int = 0
 ) -> World:
     """The benchmark world described in the module docstring, the same for every ``forcing``
     (None: the World's own default, for a revision that predates the option)."""
@@ -94,15 +94,14 @@ def main() -> None:
     args = parser.parse_args()
     print(
         f"{'robots':>6} {'obstacles':>9} {'batched robot-steps/s':>22} "
-        f"{'python robot-steps/s':>21} {'batched/python':>14} {'auto':>8}"
+        f"{'python robot-steps/s':>21} {'batched/python':>14}"
     )
     for n in args.robots:
         for m in args.obstacles:
             batched, python = compare(n, m, args.rounds, args.seconds)
-            auto = build(n, m).forcing
             print(
                 f"{n:>6} {m:>9} {batched * n:>22,.0f} {python * n:>21,.0f} "
-                f"{batched / python:>14.2f} {auto:>8}"
+                f"{batched / python:>14.2f}"
             )
 
 

@@ -1,12 +1,21 @@
-"""Every body's state in one call and every robot's force back in one call, via ``pymunk.batch``.
+"""Every body's state in one call, every robot's force back in one call, and the space's step.
 
 Reading ``body.velocity`` and friends one body at a time costs about a microsecond per
 property; ``pymunk.batch`` copies the fields of every body of the space into one buffer, and
 back, in the space's own body order: the dynamic and kinematic bodies in the order they were
-added, then the static body (which takes the zero force it is given). ``pymunk.batch`` is
-marked experimental, so pymunk's minor version is pinned in ``pyproject.toml``, and
-``BodyStates`` checks at construction that the order and the layout are what it relies on,
-failing loudly if a pymunk upgrade changed them.
+added, then the static body (which takes the zero force it is given).
+
+A sub-step makes three such calls, and the Python around them is most of their cost: each
+``pymunk.batch`` call builds a C struct and looks up a function pointer (about 1 us), and
+``Space.step`` runs its queues of deferred changes and post-step callbacks (about 2 us) that a
+``World`` never fills. ``BodyStates`` therefore builds the structs once and calls the same
+Chipmunk functions through pymunk's own cffi module: the same C calls on the same data, so the
+same bits. ``step`` falls back to ``Space.step`` whenever pymunk has anything queued.
+
+``pymunk.batch`` is marked experimental and the cffi module is pymunk's own, so pymunk's minor
+version is pinned in ``pyproject.toml``, and ``BodyStates`` checks at construction that the
+body order, the record layouts and the writes are what it relies on, failing loudly if a
+pymunk upgrade changed them.
 """
 
 from __future__ import annotations
@@ -16,6 +25,7 @@ from collections.abc import Sequence
 import numpy as np
 import pymunk
 import pymunk.batch as batch
+from pymunk._chipmunk_cffi import ffi, lib
 
 from sandbox.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y
 
@@ -26,7 +36,8 @@ SPARE_SLOTS = 8  # floats past the last record (see BodyStates.__init__)
 
 
 class BodyStates:
-    """Batched reads of position, angle, velocity and yaw rate; batched writes of force, torque."""
+    """Batched reads of position, angle, velocity and yaw rate; batched writes of force, torque;
+    the space's step."""
 
     def __init__(self, space: pymunk.Space, bodies: Sequence[pymunk.Body]):
         self.space = space
@@ -50,6 +61,16 @@ class BodyStates:
         self._in, self._out = batch.Buffer(), batch.Buffer()
         self._in.set_float_buf(self._storage)
         self._out.set_float_buf(self.forces)  # pymunk reads this array itself, no copy
+        # What pymunk.batch.get_space_bodies and set_space_bodies build on every call, once.
+        self._c_space = space._space
+        self._get = (
+            _batched(STATE, self._in),
+            ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched"),
+        )
+        self._set = (
+            _batched(FORCES, self._out),
+            ffi.addressof(lib, "pmSpaceBodySetIteratorFuncBatched"),
+        )
         self._check(order, bodies)
 
     def _check(self, order: list[int], bodies: Sequence[pymunk.Body]) -> None:
@@ -63,6 +84,7 @@ class BodyStates:
             or force[Fields.TORQUE] != (2, 1)
             or self.stride != 6
             or (bodies and list(self.read()[0, self.columns]) != _state(bodies[0]))
+            or (bodies and not self._writes(bodies[0]))
         ):
             raise RuntimeError(
                 f"pymunk {pymunk.version}: pymunk.batch changed its body order, its record layout "
@@ -70,16 +92,52 @@ class BodyStates:
                 "pin the pymunk version in pyproject.toml or update sandbox/bodies.py"
             )
 
+    def _writes(self, body: pymunk.Body) -> bool:
+        """Whether ``write_forces`` sets ``body``'s force and torque from row 0 of ``forces``
+        (left zero again afterwards, as a step would leave it)."""
+        self.forces[0] = 1.0, 2.0, 3.0
+        self.write_forces()
+        landed = tuple(body.force) == (1.0, 2.0) and body.torque == 3.0
+        self.forces[0] = 0.0
+        self.write_forces()
+        return landed
+
     def read(self) -> np.ndarray:
         """(n_bodies, stride) records, ``columns`` says where each value is: ``records``, which
-        the next ``read`` overwrites."""
-        self._in.clear()
-        batch.get_space_bodies(self.space, STATE, self._in)
+        the next ``read`` overwrites (``pymunk.batch.get_space_bodies``)."""
+        data, visit = self._get
+        data.floatArray.num = 0
+        lib.cpSpaceEachBody(self._c_space, visit, data)
         return self.records
 
     def write_forces(self) -> None:
-        """Hand ``forces`` to pymunk, one row per body in the same order as ``read``."""
-        batch.set_space_bodies(self.space, FORCES, self._out)
+        """Hand ``forces`` to pymunk, one row per body in the same order as ``read``
+        (``pymunk.batch.set_space_bodies``)."""
+        data, visit = self._set
+        data.floatArray.num = 0
+        lib.cpSpaceEachBody(self._c_space, visit, data)
+
+    def step(self, dt: float) -> None:
+        """``space.step(dt)``: straight into Chipmunk when pymunk has nothing queued for it."""
+        if _queued(self.space):
+            self.space.step(dt)
+        else:
+            lib.cpSpaceStep(self._c_space, dt)
+
+
+def _queued(space: pymunk.Space) -> bool:
+    """Whether ``Space.step`` has work of its own to do besides Chipmunk's step: new bodies to
+    check, changes deferred during a step, post-step callbacks, or the threaded solver."""
+    pending = space._bodies_to_check, space._add_later, space._remove_later
+    return any(pending) or bool(space._post_step_callbacks) or space.threaded
+
+
+def _batched(fields: batch.BodyFields, buffer: batch.Buffer):
+    """The C struct ``pymunk.batch`` passes to Chipmunk's body iterator for ``fields``."""
+    data = ffi.new("pmBatchedData *")
+    data.fields = fields.value
+    data.floatArray, data.intArray = buffer._float_arr, buffer._int_arr
+    return data
 
 
 def _state(body: pymunk.Body) -> list[float]:

@@ -7,11 +7,11 @@ as kinematic bodies, and pymunk resolves the rigid contacts. After the period th
 sonar and any others, ``sandbox.sensors``) are refreshed and every robot's clearance is
 measured with compiled kernels (``sandbox.raycast``).
 
-``forcing="batched"`` reads every body's state in one ``pymunk.batch`` call, computes all
-robots' forces in one kernel and writes them back in one call, a fixed cost of a few
-microseconds per sub-step; ``"python"`` does the same robot by robot in plain Python, about
-2.5 us a robot: the reference, and the faster of the two for one or two robots. Both give the
-same bits, so ``"auto"`` (the default) simply takes the faster one for the robot count.
+``forcing="batched"`` (the default) reads every body's state in one call, computes all
+robots' forces in one kernel, writes them back in one call and steps Chipmunk, each straight
+through pymunk's C layer (``sandbox.bodies``): a fixed cost of a few microseconds per sub-step.
+``"python"`` does the same robot by robot through pymunk's Python API, about 2.5 us a robot:
+the reference the tests compare against. Both give the same bits.
 """
 
 from __future__ import annotations
@@ -36,8 +36,7 @@ if TYPE_CHECKING:
 
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
-FORCING = ("auto", "batched", "python")
-BATCHED_FROM_ROBOTS = 2  # "auto" batches from this many robots (benchmarks/world_step.py)
+FORCING = ("batched", "python")
 STATE_COLUMNS = [COL_X, COL_Y, COL_PSI, COL_VX, COL_VY, COL_R]  # robot_states' order
 # The property setters themselves: pymunk's own __setattr__ wrapper costs as much as the
 # physics sub-step in the hot loop, and only serves type checkers.
@@ -98,14 +97,12 @@ class World:
         substeps: int = 5,
         collision_slop_m: float = 0.001,
         solver_iterations: int = 20,
-        forcing: str = "auto",
+        forcing: str = "batched",
         sensors: Sequence[Mount] = (),
     ):
         if forcing not in FORCING:
             raise ValueError(f"forcing={forcing!r} must be one of {FORCING}")
-        if forcing == "auto":
-            forcing = "batched" if len(spec.robots) >= BATCHED_FROM_ROBOTS else "python"
-        self.forcing = forcing  # "batched" or "python"
+        self.forcing = forcing
         self.spec = spec
         self.robot = robot
         self.period = control_period_s
@@ -241,7 +238,7 @@ class World:
             forcing_all(s.read(), s.columns, surge, yaw, k, s.forces, energy)
             s.write_forces()
             self._ticks += 1
-            self.space.step(dt)
+            s.step(dt)
 
     def _run_python(self, surge: list[float], yaw: list[float]) -> None:
         """The physics sub-steps, robot by robot (the reference)."""

@@ -46,7 +46,7 @@ def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
         assert energy[i] == power * model.dt
 
 
-@pytest.mark.parametrize("n_robots, n_obstacles", [(4, 30), (16, 0), (9, 200)])
+@pytest.mark.parametrize("n_robots, n_obstacles", [(1, 30), (4, 30), (16, 0), (9, 200)])
 def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacles):
     # Robots that circle among obstacles and touch each other: contacts act on top of the
     # forcing, so any difference in one bit would grow over the 200 steps.
@@ -67,11 +67,10 @@ def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacle
     assert batched.contacts == python.contacts
 
 
-def test_auto_batches_from_two_robots_and_bad_values_are_refused():
-    assert build(1, 0).forcing == "python"
-    assert build(2, 0).forcing == "batched"
-    with pytest.raises(ValueError, match="forcing='numba' must be one of"):
-        build(1, 0, forcing="numba")
+def test_batched_is_the_default_and_bad_values_are_refused():
+    assert build(1, 0).forcing == "batched"
+    with pytest.raises(ValueError, match="forcing='auto' must be one of"):
+        build(1, 0, forcing="auto")
 
 
 def test_a_wrong_number_of_commands_is_refused():
@@ -104,10 +103,30 @@ def test_body_states_read_and_write_what_pymunk_holds():
     states.write_forces()
     for body, (fx, fy, torque) in zip(bodies, states.forces, strict=False):
         assert tuple(body.force) == (fx, fy) and body.torque == torque
-    space.step(0.01)  # the forces act: a = F / m over the step
+    states.step(0.01)  # the forces act: a = F / m over the step
     assert bodies[0].velocity.x == pytest.approx(1.0 / 1.0 * 0.01)
     assert bodies[1].velocity.y == pytest.approx(-0.2 + 3.0 / 2.0 * 0.01)
     assert tuple(mover.velocity) == (0.4, 0.0)  # kinematic: zero force, and none would act
+
+
+def test_body_states_step_is_space_step_and_leaves_pymunks_queues_to_it():
+    def world() -> tuple[pymunk.Space, pymunk.Body, BodyStates]:
+        space = pymunk.Space()
+        ball, wall = pymunk.Body(1.0, 0.1), pymunk.Segment(space.static_body, (1, -1), (1, 1), 0)
+        ball.velocity = (2.0, 0.3)
+        space.add(ball, pymunk.Circle(ball, 0.2), wall)
+        return space, ball, BodyStates(space, [ball])
+
+    (space, ball, states), (twin_space, twin, _) = world(), world()
+    for _ in range(50):  # the ball hits the wall and bounces off it
+        states.step(0.01)
+        twin_space.step(0.01)
+    assert ball.velocity.x < 0 and tuple(ball.position) == tuple(twin.position)
+    assert tuple(ball.velocity) == tuple(twin.velocity)
+    bad = pymunk.Body(0.0, 1.0)  # a dynamic body without mass, which Space.step checks
+    space.add(bad, pymunk.Circle(bad, 0.1))
+    with pytest.raises(AssertionError, match="Dynamic bodies must have a mass > 0"):
+        states.step(0.01)
 
 
 def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():

@@ -1,20 +1,23 @@
 """The robot's motion against the closed-form solutions of Eq. 8, on both forcing paths."""
 
+import functools
 import math
+import sys
 
 import numpy as np
 import pytest
 
-from sandbox import world as world_module
 from sandbox.params import robot_params
+from tests import worlds
 from tests.worlds import lone_robot
 
 
 @pytest.fixture(autouse=True, params=["batched", "python"])
 def forcing(request, monkeypatch):
-    """Every test here runs on both paths: "auto" batches from BATCHED_FROM_ROBOTS robots."""
+    """Every test here runs on both paths: ``lone_robot`` builds its world with each."""
+    here = sys.modules[__name__]
     monkeypatch.setattr(
-        world_module, "BATCHED_FROM_ROBOTS", 1 if request.param == "batched" else 10**9
+        here, "lone_robot", functools.partial(worlds.lone_robot, forcing=request.param)
     )
     assert lone_robot().forcing == request.param
     return request.param

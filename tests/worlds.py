@@ -19,10 +19,10 @@ def lone_robot(
     robot=None,
     sonar=None,
     seed=0,
+    forcing="batched",
 ) -> World:
     spec = WorldSpec(
         bounds, [RobotSpec(start, heading, (1.0, 0.0))], list(obstacles), list(movers), current
     )
-    return World(
-        spec, robot or robot_params(), sonar or sonar_params(), seed=seed, substeps=substeps
-    )
+    robot, sonar = robot or robot_params(), sonar or sonar_params()
+    return World(spec, robot, sonar, seed=seed, substeps=substeps, forcing=forcing)

@@ -5,9 +5,9 @@ substeps: 5                      # physics sub-steps per control period: 20 ms k
 collision_slop_m: 0.001          # overlap pymunk allows before pushing bodies apart (m); its
                                  # default of 0.1 is for worlds in pixels
 solver_iterations: 20            # pymunk contact solver iterations per physics step
-forcing: auto                    # robots' hydrodynamics: batched (one kernel for all robots),
-                                 # python (robot by robot, the reference), or auto (batched from
-                                 # 2 robots, where it is faster); the same bits either way
+forcing: batched                 # robots' hydrodynamics: batched (one kernel for all robots,
+                                 # faster from one robot on) or python (robot by robot, the
+                                 # reference); the same bits either way
 max_time_s: null                 # truncation (s); null = the scenario's own max_time_s (conf/scenario)
 arrival_tolerance_m: 0.05        # a robot whose centre is this close to its target has arrived
 terminate_on_collision: false    # true: a contact ends that robot's episode
