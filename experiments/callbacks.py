@@ -4,7 +4,8 @@
 file's header; when it ends it gathers every job folder of the sweep (jobs that finished, now
 or in an earlier run into the same folder, and jobs that failed) and writes, into the sweep
 folder, ``episodes.csv`` (all rows), ``summary``, ``comparison`` (each as .csv, .md, .tex),
-``verdict.txt`` and the figures, and prints the summary, the verdicts and the failed jobs.
+``verdict.txt`` and the figures (drawn by the joblib launcher's workers when it has several),
+and prints the summary, the verdicts and the failed jobs.
 It refuses to pool two rows of the same (condition, agent, seed, robot): that means two studies
 share the folder. Hydra 1.3 turns an exception in a callback into a warning, so the sweep's
 ``failed.json`` records failed jobs and a failed aggregate alike, and the entry point reads
@@ -25,7 +26,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import formats, job, progress, tables
+from experiments import formats, job, pool, progress, tables
 from experiments.cli import first_line, grid
 from experiments.episode import load_episodes
 
@@ -132,18 +133,31 @@ def write_table(frame: pd.DataFrame, stem: Path, shown: pd.DataFrame | None = No
     stem.with_suffix(".tex").write_text(formats.to_latex(shown))
 
 
-def figures(folder: Path, episodes: pd.DataFrame, summary: pd.DataFrame, scenes) -> None:
-    """The figures of ``experiments.figures`` in ``folder/figures``; a warning if they fail."""
+def figures(
+    folder: Path,
+    episodes: pd.DataFrame,
+    summary: pd.DataFrame,
+    scenes,
+    parallel: dict[str, Any] | None = None,
+) -> None:
+    """The figures of ``experiments.figures`` in ``folder/figures``, drawn by the workers of
+    ``parallel`` if given (``make_figures``); a warning if they fail."""
     try:
         from experiments.figures import make_figures
 
-        make_figures(folder, episodes, summary, scenes)
+        make_figures(folder, episodes, summary, scenes, parallel)
     except Exception as error:  # a figure must never cost the tables
         log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
 
 
-def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm") -> Outcome:
-    """Gather the sweep's job folders and write its tables and figures into ``sweep_dir``."""
+def aggregate(
+    sweep_dir: Path,
+    reference: str = "fuzzy",
+    correction: str = "holm",
+    parallel: dict[str, Any] | None = None,
+) -> Outcome:
+    """Gather the sweep's job folders and write its tables and figures into ``sweep_dir``, the
+    figures drawn by the workers of ``parallel`` (``joblib.Parallel``'s keyword arguments)."""
     episodes, scenes, failed = collect(sweep_dir)
     summary = comparison = pd.DataFrame()
     verdicts: list[str] = []
@@ -156,7 +170,7 @@ def aggregate(sweep_dir: Path, reference: str = "fuzzy", correction: str = "holm
         write_table(summary, sweep_dir / "summary", tables.compact_summary(summary))
         write_table(comparison, sweep_dir / "comparison")
         (sweep_dir / "verdict.txt").write_text("".join(f"{line}\n" for line in verdicts))
-        figures(sweep_dir, episodes, summary, scenes)
+        figures(sweep_dir, episodes, summary, scenes, parallel)
     marker = sweep_dir / job.FAILED
     if failed:
         formats.write_json(failed, marker)
@@ -194,14 +208,15 @@ class Aggregate(Callback):
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
         try:
-            self.finish(sweep_dir)
+            self.finish(sweep_dir, pool.parallel_settings(config))
         except Exception as error:  # recorded for the exit status, said in one line
             message = f"{type(error).__name__}: {first_line(error)}"
             formats.write_json({"aggregate": message}, sweep_dir / job.FAILED)
             print(f"error: the tables were not written: {message}", file=sys.stderr, flush=True)
 
-    def finish(self, sweep_dir: Path) -> Outcome:
-        """Aggregate the sweep and print its report; what it found."""
-        outcome = aggregate(sweep_dir, self.reference, self.correction)
+    def finish(self, sweep_dir: Path, parallel: dict[str, Any] | None = None) -> Outcome:
+        """Aggregate the sweep, its figures drawn by the launcher's workers (``parallel``), and
+        print its report; what it found."""
+        outcome = aggregate(sweep_dir, self.reference, self.correction, parallel)
         print(report(outcome, sweep_dir), flush=True)
         return outcome

@@ -183,13 +183,14 @@ def preflight(
     argv: Sequence[str],
     check: Callable[[DictConfig], None],
     replayed: Sequence[str] = (),
+    master: DictConfig | None = None,
 ) -> Plan | None:
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node), which raises ``ConfigError`` for bad input; then check the launcher, the results
     folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
     Hydra flags or another sweeper than the basic one is configured. Jobs that differ only in
     plain values of the top-level keys ``replayed`` are composed once: those values are set on
-    a copy."""
+    a copy. ``master`` is ``master_config`` of the same command line, if the caller has it."""
     from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
@@ -197,7 +198,7 @@ def preflight(
         return None
     parsed = OverridesParser.create().parse_overrides(overrides)
     with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
-        master = _master(config_name, parsed)
+        master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
         if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
             return None

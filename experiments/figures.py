@@ -22,8 +22,9 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 import matplotlib as mpl
 import numpy as np
@@ -297,6 +298,7 @@ def make_figures(
     episodes: pd.DataFrame,
     summary: pd.DataFrame,
     scenes_and_trajectories: dict[str, tuple[Geometry, list[Trajectory]]],
+    parallel: dict[str, Any] | None = None,
 ) -> list[Path]:
     """Write the sweep's figures into ``folder/figures/`` as PNG and PDF; the paths written.
 
@@ -305,17 +307,33 @@ def make_figures(
     ``episode_key(job, agent, seed)`` to an episode's scene and trajectories (as
     ``episode.load_episodes`` reads them). Episodes without an entry are left out of the
     trajectory and cross-track figures; a condition with none gets no trajectory figure.
+    With ``parallel`` (``joblib.Parallel``'s keyword arguments: the sweep's own workers) each
+    figure is drawn and saved by a worker; the files are the same bytes either way.
     """
     out = Path(folder) / "figures"
     out.mkdir(parents=True, exist_ok=True)
     runs = episode_runs(episodes)
     data = scenes_and_trajectories
-    figures: list[tuple[str, Figure | None]] = []
+    tasks: list[tuple[str, Callable[..., Figure | None], tuple]] = []
+    for label, group in _conditions(runs):
+        own = {key: data[key] for key in group["key"] if key in data}
+        tasks.append((f"trajectories_{_slug(label)}", trajectory_figure, (label, group, own)))
+    tasks.append(("path_time", path_time_figure, (summary,)))
+    tasks.append(("cross_track", cross_track_figure, (runs, data)))
+    tasks += [(f"sweep_{key}", sweep_figure, (summary, key)) for key in SWEPT]
+    if parallel is None:
+        written = [draw(out / name, build, args) for name, build, args in tasks]
+    else:
+        from joblib import Parallel, delayed
+
+        jobs = (delayed(draw)(out / name, build, args) for name, build, args in tasks)
+        written = Parallel(**parallel)(jobs)
+    return [path for paths in written for path in paths]
+
+
+def draw(stem: Path, build: Callable[..., Figure | None], args: tuple) -> list[Path]:
+    """Build one figure, ``build(*args)``, in the sweep's style and ``save`` it at ``stem``;
+    the paths written (none when the figure has nothing to show)."""
     with mpl.rc_context(STYLE):
-        for label, group in _conditions(runs):
-            name = f"trajectories_{_slug(label)}"
-            figures.append((name, trajectory_figure(label, group, data)))
-        figures.append(("path_time", path_time_figure(summary)))
-        figures.append(("cross_track", cross_track_figure(runs, data)))
-        figures += [(f"sweep_{key}", sweep_figure(summary, key)) for key in SWEPT]
-        return [path for name, fig in figures if fig is not None for path in save(fig, out / name)]
+        fig = build(*args)
+        return [] if fig is None else save(fig, stem)

@@ -8,11 +8,13 @@
 
 Before Hydra launches anything, every job's config is composed and its environment and
 controller built once (``cli.preflight``), and ``reference`` must name one of the sweep's
-agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
-to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
-files. Each Hydra job is one condition (``job.run_job``) and runs in the launcher's workers
-(joblib, one per core, by default; ``hydra/launcher=basic|submitit_local|submitit_slurm|ray``);
-a worker on this machine exits within a second once the sweep's main process is gone. Results go to
+agents, so bad input stops the sweep with one line; meanwhile the joblib launcher's workers
+start and warm up (``experiments.pool``), and they draw the figures at the end. The sweep
+folder is fixed then and handed to Hydra, so that the exit status and a Ctrl-C's resume
+command come from that folder's own files. Each Hydra job is one condition (``job.run_job``)
+and runs in the launcher's workers (joblib, one per core, by default;
+``hydra/launcher=basic|submitit_local|submitit_slurm|ray``); a worker on this machine exits
+within a second once the sweep's main process is gone. Results go to
 ``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
 Exit status: 0, 1 if a job failed (the tables hold the others), 2 for bad input, 130 after
 Ctrl-C (with the command that resumes the sweep).
@@ -33,7 +35,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
-from experiments import callbacks, cli, job, progress
+from experiments import callbacks, cli, job, pool, progress
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -123,13 +125,14 @@ def check_reference(plan: cli.Plan, argv: list[str]) -> None:
         print(f"warning: {message}; without it there is no comparison table", file=sys.stderr)
 
 
-def chunked(config_name: str, argv: list[str]) -> list[str]:
-    """``argv`` with the sweep ``part=0,1,..`` added when ``chunk=`` splits each condition's
-    seeds into several jobs (and ``part`` is not given already, as in a resume command)."""
-    overrides = cli.overrides_of(argv)
-    if overrides is None or any(arg.split("=", 1)[0] == "part" for arg in overrides):
+def chunked(argv: list[str], master: DictConfig) -> list[str]:
+    """``argv`` with the sweep ``part=0,1,..`` added when ``chunk=`` (in the sweep's master
+    config) splits each condition's seeds into several jobs (and ``part`` is not given
+    already, as in a resume command)."""
+    overrides = cli.overrides_of(argv) or []
+    if any(arg.split("=", 1)[0] == "part" for arg in overrides):
         return argv
-    count = job.parts(cli.master_config(config_name, overrides))
+    count = job.parts(master)
     return [*argv, f"part={','.join(map(str, range(count)))}"] if count > 1 else argv
 
 
@@ -137,13 +140,24 @@ def launch(config_name: str, argv: list[str]) -> int:
     """Check every job of the sweep ``config_name`` with the command line ``argv``, run the
     multirun into the folder the checks fixed, and return the exit status: 1 if some job
     failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
-    argv = chunked(config_name, argv)
-    plan = cli.preflight(config_name, argv, functools.partial(check, built=set()), REPLAYED)
-    if plan is not None:
-        check_reference(plan, argv)
-        os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"
-        if not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
-            argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
+    os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"  # before any worker starts
+    overrides = cli.overrides_of(argv)
+    master = None if overrides is None else cli.master_config(config_name, overrides)
+    warming = None if master is None else pool.warm(master)
+    try:
+        argv = argv if master is None else chunked(argv, master)
+        check_job = functools.partial(check, built=set())
+        plan = cli.preflight(config_name, argv, check_job, REPLAYED, master)
+        if plan is not None:
+            check_reference(plan, argv)
+    except BaseException:
+        if warming is not None:
+            warming.cancel()
+        raise
+    if warming is not None:
+        warming.join()
+    if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
+        argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
     sys.argv[1:] = argv  # what hydra.main reads
     try:
         hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)(run_one)()
@@ -152,6 +166,7 @@ def launch(config_name: str, argv: list[str]) -> int:
             raise
         print(interrupted(plan, argv), file=sys.stderr)
         return cli.INTERRUPTED
+    pool.stop_workers()
     if plan is None:
         return 0
     return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0

@@ -4,8 +4,9 @@ The kernels are compiled with ``cache=True``: the first process that calls one c
 writes it beside its module (``__pycache__``), later processes load it in milliseconds. Without
 a warm-up, a fresh clone's first sweep compiles everything in each of its parallel workers at
 once. ``make install`` runs ``python -m sandbox.warmup``: short episodes of the world with 1 and
-3 robots (Python and batched forcing) and every controller on observations of the env's
-layout, which reach every kernel of a sweep with a sweep's argument types.
+3 robots and every controller on observations of the env's layout, which reach every kernel of
+a sweep with a sweep's argument types. A sweep's workers
+run the same episodes while its main process checks the jobs (``experiments.pool``).
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ OBSERVATIONS = np.array(
 
 def warm_world() -> None:
     """The world's and the env's kernels: short episodes of the random controller, which has
-    none of its own, with 1 robot (the Python forcing) and 3 (the batched kernel)."""
+    none of its own, with 1 robot and 3 (one robot's arrays and a batch's)."""
     import agents
     import sandbox
     from experiments.episode import run_episode

@@ -171,13 +171,17 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
         "chunks_joblib2": ["chunk=1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
     }
-    outputs = {}
+    outputs, figures = {}, {}
     for name, launcher in launchers.items():
         args = ["seeds=2", "env.max_time_s=20", "obstacles=20,30", *launcher]
         done = sweep(tmp_path, *args, f"hydra.sweep.dir={name}")
         assert done.returncode == 0, done.stderr
         outputs[name] = (tmp_path / name / "episodes.csv").read_bytes()
+        drawn = sorted((tmp_path / name / "figures").iterdir())
+        figures[name] = {path.name: path.read_bytes() for path in drawn}
     assert len(set(outputs.values())) == 1
+    assert len(figures["basic"]) == 10  # 5 figures, PNG and PDF
+    assert all(drawn == figures["basic"] for drawn in figures.values())  # joblib2: by workers
     assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
 
 
