@@ -182,15 +182,15 @@ def preflight(
     config_name: str,
     argv: Sequence[str],
     check: Callable[[DictConfig], None],
-    replayed: Sequence[str] = (),
     master: DictConfig | None = None,
 ) -> Plan | None:
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node), which raises ``ConfigError`` for bad input; then check the launcher, the results
     folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
     Hydra flags or another sweeper than the basic one is configured. Jobs that differ only in
-    plain values of the top-level keys ``replayed`` are composed once: those values are set on
-    a copy. ``master`` is ``master_config`` of the same command line, if the caller has it."""
+    plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
+    composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
+    command line, if the caller has it."""
     from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
@@ -209,6 +209,7 @@ def preflight(
         if jobs is None:
             return None
         composed: dict[tuple[str, ...], DictConfig] = {}
+        replayed = value_keys(master)
         checked = [
             (job, _checked(_composed(config_name, job, replayed, composed), job, check, multirun))
             for job in jobs
@@ -229,6 +230,16 @@ def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
     parsed = OverridesParser.create().parse_overrides(list(overrides))
     with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         return _master(config_name, parsed)
+
+
+def value_keys(master: DictConfig) -> set[str]:
+    """The top-level keys of ``master`` that hold values (``seeds``, ``obstacles``, ``part``),
+    not the node of a config group (``agent``, ``sensor``) nor Hydra's: setting one on a
+    composed config is what composing with its override does. Inside a Hydra initialize."""
+    from hydra.core.global_hydra import GlobalHydra
+
+    groups = set(GlobalHydra.instance().config_loader().list_groups(""))
+    return {key for key in master if key not in groups}
 
 
 def _master(config_name: str, parsed: list[Override]) -> DictConfig:

@@ -46,10 +46,6 @@ MAIN_PID = "SUR_SWEEP_MAIN"
 """Environment variable ``<host>:<pid>`` of the sweep's main process, set by ``launch`` and so
 inherited by every worker process it starts on this machine."""
 
-REPLAYED = ("part",)
-"""Keys in which a sweep's jobs may differ and still share one composed config (a chunk of a
-condition's seeds): ``preflight`` sets them on a copy instead of composing each job again."""
-
 WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
 
@@ -147,7 +143,7 @@ def launch(config_name: str, argv: list[str]) -> int:
     try:
         argv = argv if master is None else chunked(argv, master)
         check_job = functools.partial(check, built=set())
-        plan = cli.preflight(config_name, argv, check_job, REPLAYED, master)
+        plan = cli.preflight(config_name, argv, check_job, master)
         if plan is not None:
             check_reference(plan, argv)
     except BaseException:

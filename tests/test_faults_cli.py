@@ -268,3 +268,19 @@ def test_no_worker_outlives_a_killed_sweep_by_more_than_10_s(tmp_path):
     finally:
         if group_alive():
             os.killpg(group, signal.SIGKILL)
+
+
+def test_jobs_that_differ_in_plain_values_are_composed_once_and_as_hydra_would(monkeypatch):
+    import hydra
+
+    calls = []
+    compose = hydra.compose
+    monkeypatch.setattr(hydra, "compose", lambda *a, **k: calls.append(k) or compose(*a, **k))
+    argv = ["agent=fuzzy,basic", "obstacles=10,20", "seeds=2,3", "target=[3.0,2.5]"]
+    plan = plan_of(*argv)
+    assert len(plan.jobs) == 8 and len(calls) == 1 + 2  # the master, then once per agent
+    with hydra.initialize_config_module("conf", version_base="1.3"):
+        for overrides, cfg in plan.jobs:
+            again = OmegaConf.to_container(compose("sweep", overrides=overrides))
+            again.pop("hydra", None)
+            assert OmegaConf.to_container(cfg) == again
