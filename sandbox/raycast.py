@@ -112,18 +112,20 @@ AXES = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))  # at 0, 90, 180, 270 
 
 
 @njit(cache=True)
-def _fan_box(ox, oy, lo, hi, length):
+def _fan_box(ox, oy, cl, sl, ch, sh, length):
     """The bounding box (xlo, ylo, xhi, yhi), grown by the slack, of the circular sector from
-    (ox, oy) of radius ``length`` between the directions ``lo`` <= ``hi`` (rad). It holds
-    every ray from the origin at an angle in [lo, hi] up to ``length``."""
-    xlo, xhi = min(ox, ox + length * math.cos(lo)), max(ox, ox + length * math.cos(lo))
-    ylo, yhi = min(oy, oy + length * math.sin(lo)), max(oy, oy + length * math.sin(lo))
-    xlo, xhi = min(xlo, ox + length * math.cos(hi)), max(xhi, ox + length * math.cos(hi))
-    ylo, yhi = min(ylo, oy + length * math.sin(hi)), max(yhi, oy + length * math.sin(hi))
-    for k in range(4):  # the axis directions inside the sector
-        t = (k * math.pi / 2 - lo) % (2 * math.pi)
-        if t <= hi - lo + 1e-9 or t >= 2 * math.pi - 1e-9:
-            ex, ey = ox + length * AXES[k][0], oy + length * AXES[k][1]
+    (ox, oy) of radius ``length`` that turns counter-clockwise from the unit direction
+    (``cl``, ``sl``) to (``ch``, ``sh``), at most half a turn. It holds every ray of the fan up
+    to ``length``. The directions may carry rounding errors: the slack is far above them."""
+    xlo, xhi = min(ox, ox + length * cl), max(ox, ox + length * cl)
+    ylo, yhi = min(oy, oy + length * sl), max(oy, oy + length * sl)
+    xlo, xhi = min(xlo, ox + length * ch), max(xhi, ox + length * ch)
+    ylo, yhi = min(ylo, oy + length * sh), max(yhi, oy + length * sh)
+    # The axis directions inside the sector: left of the first direction, right of the last.
+    for k in range(4):
+        ax, ay = AXES[k]
+        if cl * ay - sl * ax >= -1e-9 and ax * sh - ay * ch >= -1e-9:
+            ex, ey = ox + length * ax, oy + length * ay
             xlo, xhi, ylo, yhi = min(xlo, ex), max(xhi, ex), min(ylo, ey), max(yhi, ey)
     s = CULL_SLACK_M
     return xlo - s, ylo - s, xhi + s, yhi + s
@@ -171,6 +173,9 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
     for o in offsets:
         widest_cw, widest_ccw = min(widest_cw, o), max(widest_ccw, o)
     reach = hull_radius + max_range + CULL_SLACK_M
+    # The fan's edges turned from the beam's axis, to rotate each axis into them without trig.
+    cw_c, cw_s = math.cos(widest_cw), math.sin(widest_cw)
+    ccw_c, ccw_s = math.cos(widest_ccw), math.sin(widest_ccw)
     dx, dy, best = (
         np.empty(offsets.shape[0]),
         np.empty(offsets.shape[0]),
@@ -184,8 +189,11 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
         )
         for j in range(mounts.shape[0]):
             a = psi + mounts[j]
-            ox, oy = x + hull_radius * math.cos(a), y + hull_radius * math.sin(a)
-            xlo, ylo, xhi, yhi = _fan_box(ox, oy, a + widest_cw, a + widest_ccw, max_range)
+            ca, sa = math.cos(a), math.sin(a)
+            ox, oy = x + hull_radius * ca, y + hull_radius * sa
+            cl, sl = ca * cw_c - sa * cw_s, sa * cw_c + ca * cw_s
+            ch, sh = ca * ccw_c - sa * ccw_s, sa * ccw_c + ca * ccw_s
+            xlo, ylo, xhi, yhi = _fan_box(ox, oy, cl, sl, ch, sh, max_range)
             bc, bs = _in_box(
                 xlo, ylo, xhi, yhi, i, circles, segments, near_c, nc, near_s, ns, beam_c, beam_s
             )
@@ -193,7 +201,11 @@ def sense(poses, mounts, offsets, hull_radius, circles, segments, max_range, cos
                 out[i, j] = max_range
                 continue
             for m in range(offsets.shape[0]):
-                dx[m], dy[m] = math.cos(a + offsets[m]), math.sin(a + offsets[m])
+                t = a + offsets[m]
+                if t == a:  # along the axis: the same cosine and sine, bit for bit
+                    dx[m], dy[m] = ca, sa
+                else:
+                    dx[m], dy[m] = math.cos(t), math.sin(t)
             out[i, j] = _fan(
                 ox, oy, dx, dy, circles, beam_c, bc, segments, beam_s, bs, max_range, cos_min, best
             )

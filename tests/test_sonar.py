@@ -250,7 +250,8 @@ def test_fan_box_holds_every_ray_of_the_fan_at_any_heading():
         ox, oy = rng.uniform(-3, 3, 2)
         lo = rng.uniform(-4 * math.pi, 4 * math.pi)  # unwrapped headings, as pymunk keeps them
         hi = lo + rng.uniform(0, math.pi)
-        box = np.array(raycast._fan_box(ox, oy, lo, hi, 0.8))
+        edges = math.cos(lo), math.sin(lo), math.cos(hi), math.sin(hi)
+        box = np.array(raycast._fan_box(ox, oy, *edges, 0.8))
         angles = np.linspace(lo, hi, 40)
         ends = np.column_stack([ox + 0.8 * np.cos(angles), oy + 0.8 * np.sin(angles)])
         assert (ends >= box[:2]).all() and (ends <= box[2:]).all()
