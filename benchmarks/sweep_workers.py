@@ -1,7 +1,7 @@
 """Wall time of the default sweep with 1 and 2 workers, and what two cores can give on its jobs.
 
-Runs ``python -m experiments.sweep obstacles=20,30 hydra.launcher.n_jobs=N`` (plus any
-``--args``) for N = 1 and 2 in alternating rounds, each into its own temporary results root,
+Runs ``python -m experiments.sweep obstacles=20,30 hydra.launcher.n_jobs=N`` (or the sweep
+``--sweep``) for N = 1 and 2 in alternating rounds, each into its own temporary results root,
 and prints every wall time, the medians and their ratio. All runs must write the same
 ``episodes.csv``, byte for byte, or the benchmark fails.
 
@@ -11,7 +11,7 @@ the cores did not slow each other down they would take as long as one. ``2 x alo
 is the most any parallel sweep of these jobs can gain on this machine: the bound a zero fixed
 cost and perfectly balanced workers would reach.
 
-Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--args seeds=10]``.
+Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
 """
 
 from __future__ import annotations
@@ -26,15 +26,14 @@ import tempfile
 import time
 from pathlib import Path
 
-SWEEP = ["obstacles=20,30"]
-JOBS = [f"agent={agent} obstacles={n}" for agent in ("fuzzy", "basic") for n in (20, 30)]
-"""The default sweep's four jobs, as ``--jobs-only`` runs them."""
+SWEEP = ["obstacles=20,30"]  # the default sweep, as `make sweep` runs it
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def sweep(n_jobs: int, args: list[str], root: Path) -> tuple[float, str]:
-    """Wall time (s) of one sweep with ``n_jobs`` workers, and the md5 of its episodes.csv."""
-    command = [sys.executable, "-m", "experiments.sweep", *SWEEP, *args]
+    """Wall time (s) of the sweep ``args`` with ``n_jobs`` workers, and the md5 of its
+    episodes.csv."""
+    command = [sys.executable, "-m", "experiments.sweep", *args]
     command.append(f"hydra.launcher.n_jobs={n_jobs}")
     env = {**os.environ, "SUR_RESULTS": str(root)}
     start = time.perf_counter()
@@ -44,14 +43,13 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> tuple[float, str]:
 
 
 def jobs_only(args: list[str]) -> None:
-    """In a child process: compose the sweep's jobs and run their episodes, nothing else."""
-    from hydra import compose, initialize_config_module
+    """In a child process: compose the sweep's jobs (as its checks do) and run their
+    episodes, nothing else."""
+    from experiments import cli, job
 
-    from experiments import job
-
-    with initialize_config_module("conf", version_base="1.3"):
-        configs = [compose("job", overrides=[*overrides.split(), *args]) for overrides in JOBS]
-    for cfg in configs:
+    cli.register_resolvers()
+    plan = cli.preflight("sweep", args, lambda cfg: None)
+    for _, cfg in plan.jobs:
         job.run_episodes(cfg)
 
 
@@ -59,7 +57,7 @@ def copies(count: int, args: list[str]) -> float:
     """Wall time (s) of ``count`` copies of ``jobs_only`` started at once."""
     # As a module from the project's root: run as a script, this folder's agents.py would
     # shadow the agents package.
-    command = [sys.executable, "-m", "benchmarks.sweep_workers", "--jobs-only", "--args", *args]
+    command = [sys.executable, "-m", "benchmarks.sweep_workers", "--jobs-only", "--sweep", *args]
     start = time.perf_counter()
     children = [subprocess.Popen(command, cwd=ROOT) for _ in range(count)]
     if any(child.wait() for child in children):
@@ -70,24 +68,24 @@ def copies(count: int, args: list[str]) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3, help="alternating rounds of 1 and 2")
-    parser.add_argument("--args", nargs="*", default=[], help="more overrides for every run")
+    parser.add_argument("--sweep", nargs="*", default=SWEEP, help="the sweep's overrides")
     parser.add_argument("--jobs-only", action="store_true", help=argparse.SUPPRESS)
     options = parser.parse_args()
     if options.jobs_only:
-        jobs_only(options.args)
+        jobs_only(options.sweep)
         return
     walls: dict[int, list[float]] = {1: [], 2: []}
     digests = set()
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(options.rounds):
             for n_jobs in walls:
-                wall, digest = sweep(n_jobs, options.args, Path(tmp) / f"{k}_{n_jobs}")
+                wall, digest = sweep(n_jobs, options.sweep, Path(tmp) / f"{k}_{n_jobs}")
                 walls[n_jobs].append(wall)
                 digests.add(digest)
     if len(digests) != 1:
         raise SystemExit(f"the runs wrote different episodes.csv: md5 {sorted(digests)}")
     print(
-        f"python -m experiments.sweep {' '.join(SWEEP + options.args)}, episodes.csv md5 "
+        f"python -m experiments.sweep {' '.join(options.sweep)}, episodes.csv md5 "
         f"{digests.pop()[:12]} in every run"
     )
     for n_jobs, times in walls.items():
@@ -95,7 +93,7 @@ def main() -> None:
         print(f"  {n_jobs} worker(s): {shown} s wall (median {statistics.median(times):.1f} s)")
     ratio = statistics.median(walls[1]) / statistics.median(walls[2])
     print(f"  2 workers are {ratio:.2f} times faster than 1 (medians)")
-    alone, together = copies(1, options.args), copies(2, options.args)
+    alone, together = copies(1, options.sweep), copies(2, options.sweep)
     print(f"ceiling: the jobs' episodes alone {alone:.1f} s, two copies at once {together:.1f} s:")
     print(f"  two cores give at most {2 * alone / together:.2f} times one on these jobs")
 

@@ -21,11 +21,11 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike
-from scipy.interpolate import RegularGridInterpolator
 
 from agents.fuzzy.inference import (
     CM_PER_M,
@@ -38,6 +38,9 @@ from agents.fuzzy.inference import (
     to_paper,
 )
 from agents.fuzzy.rulebase import ALPHA_HI, ALPHA_LO, D_HI, D_LO, RuleBase
+
+if TYPE_CHECKING:
+    from scipy.interpolate import RegularGridInterpolator
 
 INTERPOLATORS = ("compiled", "scipy")
 
@@ -212,6 +215,10 @@ class ResponseTable:
 
     @functools.cached_property
     def _scipy_interpolators(self) -> list[tuple[RegularGridInterpolator, RegularGridInterpolator]]:
+        # Imported here: scipy.interpolate costs a quarter of a second, and only this
+        # cross-checking path needs it.
+        from scipy.interpolate import RegularGridInterpolator
+
         d, a = self.d_grid_cm, self.alpha_grid_deg
         if self.rules.combine == "all_rules":
             axes, theta, step = (d, d, a), [self.theta_deg], [self.step]
