@@ -47,6 +47,7 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/world_step.py
 	$(PY) benchmarks/against_revision.py
 	$(PY) benchmarks/env_step.py
+	$(PY) benchmarks/sweep_workers.py
 	$(PY) benchmarks/compile_times.py
 	$(PY) benchmarks/agents.py
 	$(PY) benchmarks/fuzzy_speed.py

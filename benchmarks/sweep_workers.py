@@ -6,10 +6,10 @@ and prints every wall time, the medians and their ratio. All runs must write the
 ``episodes.csv``, byte for byte, or the benchmark fails.
 
 The ceiling: the same jobs' episodes, composed and run in one plain process (no Hydra launcher,
-no tables or figures), first alone, then two copies at once. Two copies do twice the work; if
-the cores did not slow each other down they would take as long as one. ``2 x alone / together``
-is the most any parallel sweep of these jobs can gain on this machine: the bound a zero fixed
-cost and perfectly balanced workers would reach.
+no tables or figures), alone and two copies at once, in the same alternating rounds. Two copies
+do twice the work; if the cores did not slow each other down they would take as long as one.
+``2 x alone / together`` (medians) is the most any parallel sweep of these jobs can gain on
+this machine: the bound a zero fixed cost and perfectly balanced workers would reach.
 
 Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
 """
@@ -75,6 +75,7 @@ def main() -> None:
         jobs_only(options.sweep)
         return
     walls: dict[int, list[float]] = {1: [], 2: []}
+    plain: dict[int, list[float]] = {1: [], 2: []}
     digests = set()
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(options.rounds):
@@ -82,6 +83,8 @@ def main() -> None:
                 wall, digest = sweep(n_jobs, options.sweep, Path(tmp) / f"{k}_{n_jobs}")
                 walls[n_jobs].append(wall)
                 digests.add(digest)
+            for count in plain:
+                plain[count].append(copies(count, options.sweep))
     if len(digests) != 1:
         raise SystemExit(f"the runs wrote different episodes.csv: md5 {sorted(digests)}")
     print(
@@ -89,13 +92,21 @@ def main() -> None:
         f"{digests.pop()[:12]} in every run"
     )
     for n_jobs, times in walls.items():
-        shown = ", ".join(f"{t:.1f}" for t in times)
-        print(f"  {n_jobs} worker(s): {shown} s wall (median {statistics.median(times):.1f} s)")
+        print(f"  {n_jobs} worker(s): {shown(times)}")
     ratio = statistics.median(walls[1]) / statistics.median(walls[2])
     print(f"  2 workers are {ratio:.2f} times faster than 1 (medians)")
-    alone, together = copies(1, options.sweep), copies(2, options.sweep)
-    print(f"ceiling: the jobs' episodes alone {alone:.1f} s, two copies at once {together:.1f} s:")
-    print(f"  two cores give at most {2 * alone / together:.2f} times one on these jobs")
+    print("ceiling, the jobs' episodes in plain processes:")
+    print(f"  one alone: {shown(plain[1])}")
+    print(f"  two copies at once: {shown(plain[2])}")
+    ceiling = 2 * statistics.median(plain[1]) / statistics.median(plain[2])
+    print(f"  two cores give at most {ceiling:.2f} times one on these jobs (medians)")
+
+
+def shown(times: list[float]) -> str:
+    """Wall times and their median, for a line of the report."""
+    return (
+        f"{', '.join(f'{t:.1f}' for t in times)} s wall (median {statistics.median(times):.1f} s)"
+    )
 
 
 if __name__ == "__main__":
