@@ -257,7 +257,7 @@ class World:
 
     def _read_states(self) -> tuple[np.ndarray, np.ndarray]:
         """Robots' (x, y, psi, vx, vy, r), (n, 6), and movers' (x, y), (m, 2): in one batched
-        read, or body by body on the Python path, which is faster for a robot or two."""
+        read, or body by body through pymunk's properties on the Python path (the reference)."""
         n, m = len(self.bodies), len(self.movers)
         if self.forcing == "batched":
             states = self._states.read()[: n + m, self._columns]
