@@ -256,13 +256,18 @@ def _composed(
     cache: dict[tuple[str, ...], DictConfig],
 ) -> DictConfig:
     """Job ``job``'s config without the ``hydra`` node. It is composed without the plain
-    overrides of ``replayed`` keys (once per set of the other overrides, kept in ``cache``)
-    and those values are set on a copy: what composing with them gives, as they are values of
-    the primary config and no choices."""
+    overrides of ``replayed`` keys that no other override touches (once per set of the other
+    overrides, kept in ``cache``) and those values are set on a copy: what composing with them
+    gives, as they are values of the primary config and no choices."""
     from hydra import compose
 
     parsed = OverridesParser.create().parse_overrides(list(job))
-    replay = [o for o in parsed if _plain(o) and o.get_key_element() in replayed]
+    keys = [o.get_key_element() for o in parsed]
+    replay = [
+        o
+        for o, key in zip(parsed, keys, strict=True)
+        if _plain(o) and key in replayed and not _touched_elsewhere(key, keys)
+    ]
     rest = tuple(o.input_line for o in parsed if o not in replay)
     if rest not in cache:
         cfg = compose(config_name, overrides=list(rest), return_hydra_config=True)
@@ -273,6 +278,13 @@ def _composed(
     for override in replay:
         OmegaConf.update(cfg, override.get_key_element(), override.value())
     return cfg
+
+
+def _touched_elsewhere(key: str, keys: Sequence[str]) -> bool:
+    """Whether another override of ``keys`` also sets ``key`` or a part of it
+    (``target.0=5`` beside ``target=[1,2]``): Hydra applies them in their order, so ``key``
+    is composed with them, not set afterwards."""
+    return sum(k == key or k.startswith(f"{key}.") for k in keys) > 1
 
 
 def _plain(override: Override) -> bool:

@@ -82,10 +82,15 @@ class Warm:
 
 def stop_workers() -> None:
     """End the workers this process started, at once: at the end of a sweep, instead of
-    waiting at exit for the idle executor to wind down, and when a warm-up is cancelled."""
+    waiting at exit for the idle executor to wind down, and when a warm-up is cancelled.
+    loky's reusable executor is shut down, so that a later ``Parallel`` starts a new one."""
+    from joblib.externals.loky import reusable_executor
     from joblib.externals.loky.backend.process import LokyProcess
 
-    for process in multiprocessing.active_children():
+    executor = getattr(reusable_executor, "_executor", None)  # loky's module-level executor
+    if executor is not None:
+        executor.shutdown(wait=True, kill_workers=True)
+    for process in multiprocessing.active_children():  # any the executor did not own yet
         if isinstance(process, LokyProcess):
             process.terminate()
 

@@ -146,12 +146,12 @@ def launch(config_name: str, argv: list[str]) -> int:
         plan = cli.preflight(config_name, argv, check_job, master)
         if plan is not None:
             check_reference(plan, argv)
+        if warming is not None:
+            warming.join()
     except BaseException:
         if warming is not None:
             warming.cancel()
         raise
-    if warming is not None:
-        warming.join()
     if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
         argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
     sys.argv[1:] = argv  # what hydra.main reads

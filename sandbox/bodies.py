@@ -10,7 +10,9 @@ A sub-step makes three such calls, and the Python around them is most of their c
 ``Space.step`` runs its queues of deferred changes and post-step callbacks (about 2 us) that a
 ``World`` never fills. ``BodyStates`` therefore builds the structs once and calls the same
 Chipmunk functions through pymunk's own cffi module: the same C calls on the same data, so the
-same bits. ``step`` falls back to ``Space.step`` whenever pymunk has anything queued.
+same bits. ``step`` locks the space as ``Space.step`` does, and leaves to ``Space.step``
+whatever pymunk has queued, before or after. The arrays are sized for the bodies at
+construction: adding or removing one afterwards is refused.
 
 ``pymunk.batch`` is marked experimental and the cffi module is pymunk's own, so pymunk's minor
 version is pinned in ``pyproject.toml``, and ``BodyStates`` checks at construction that the
@@ -20,6 +22,7 @@ pymunk upgrade changed them.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -62,7 +65,7 @@ class BodyStates:
         self._in.set_float_buf(self._storage)
         self._out.set_float_buf(self.forces)  # pymunk reads this array itself, no copy
         # What pymunk.batch.get_space_bodies and set_space_bodies build on every call, once.
-        self._c_space = space._space
+        self._c_space, self._count = space._space, len(space._bodies)
         self._get = (
             _batched(STATE, self._in),
             ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched"),
@@ -83,12 +86,13 @@ class BodyStates:
             or force[Fields.FORCE] != (0, 2)
             or force[Fields.TORQUE] != (2, 1)
             or self.stride != 6
+            or self.space.sleep_time_threshold != math.inf  # sleeping bodies iterate last
             or (bodies and list(self.read()[0, self.columns]) != _state(bodies[0]))
             or (bodies and not self._writes(bodies[0]))
         ):
             raise RuntimeError(
                 f"pymunk {pymunk.version}: pymunk.batch changed its body order, its record layout "
-                "or where it writes; "
+                "or where it writes, or the space lets bodies sleep; "
                 "pin the pymunk version in pyproject.toml or update sandbox/bodies.py"
             )
 
@@ -105,6 +109,7 @@ class BodyStates:
     def read(self) -> np.ndarray:
         """(n_bodies, stride) records, ``columns`` says where each value is: ``records``, which
         the next ``read`` overwrites (``pymunk.batch.get_space_bodies``)."""
+        self._same_bodies()
         data, visit = self._get
         data.floatArray.num = 0
         lib.cpSpaceEachBody(self._c_space, visit, data)
@@ -113,22 +118,45 @@ class BodyStates:
     def write_forces(self) -> None:
         """Hand ``forces`` to pymunk, one row per body in the same order as ``read``
         (``pymunk.batch.set_space_bodies``)."""
+        self._same_bodies()
         data, visit = self._set
         data.floatArray.num = 0
         lib.cpSpaceEachBody(self._c_space, visit, data)
 
+    def _same_bodies(self) -> None:
+        """Refuse to read or write once bodies were added or removed: the arrays are sized for
+        the bodies there were, and Chipmunk would write past them."""
+        if len(self.space._bodies) != self._count:
+            raise RuntimeError(
+                f"the space holds {len(self.space._bodies)} bodies, BodyStates was built for "
+                f"{self._count}: build a new BodyStates after adding or removing bodies"
+            )
+
     def step(self, dt: float) -> None:
-        """``space.step(dt)``: straight into Chipmunk when pymunk has nothing queued for it."""
-        if _queued(self.space):
-            self.space.step(dt)
-        else:
+        """``space.step(dt)``: straight into Chipmunk when pymunk has nothing queued for it.
+
+        The space is locked during the step, as ``Space.step`` locks it, so that a collision
+        callback that adds or removes something has it deferred; whatever a callback queued
+        is then done by ``Space.step(0)``, which runs pymunk's own bookkeeping and no physics
+        (Chipmunk does not step a zero time step)."""
+        space = self.space
+        if _queued(space):
+            space.step(dt)
+            return
+        space._locked = True
+        try:
             lib.cpSpaceStep(self._c_space, dt)
+        finally:
+            space._locked = False
+        if _queued(space):
+            space.step(0.0)
 
 
 def _queued(space: pymunk.Space) -> bool:
     """Whether ``Space.step`` has work of its own to do besides Chipmunk's step: new bodies to
-    check, changes deferred during a step, post-step callbacks, or the threaded solver."""
-    pending = space._bodies_to_check, space._add_later, space._remove_later
+    check, changes deferred during a step, removed shapes to release, post-step callbacks, or
+    the threaded solver."""
+    pending = space._bodies_to_check, space._add_later, space._remove_later, space._removed_shapes
     return any(pending) or bool(space._post_step_callbacks) or space.threaded
 
 

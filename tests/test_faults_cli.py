@@ -284,3 +284,18 @@ def test_jobs_that_differ_in_plain_values_are_composed_once_and_as_hydra_would(m
             again = OmegaConf.to_container(compose("sweep", overrides=overrides))
             again.pop("hydra", None)
             assert OmegaConf.to_container(cfg) == again
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [["target=[1,2]", "target.0=5"], ["obstacles=[{x:1.0,y:2.0,r:0.3}]", "obstacles.0.r=0.5"]],
+)
+def test_a_value_set_in_parts_is_composed_in_order_as_hydra_does(overrides):
+    import hydra
+
+    with hydra.initialize_config_module("conf", version_base="1.3"):
+        keys = cli.value_keys(cli._master("sweep", []))
+        cfg = cli._composed("sweep", overrides, keys, {})
+        again = OmegaConf.to_container(hydra.compose("sweep", overrides=overrides))
+    again.pop("hydra", None)
+    assert OmegaConf.to_container(cfg) == again

@@ -127,6 +127,32 @@ def test_body_states_step_is_space_step_and_leaves_pymunks_queues_to_it():
     space.add(bad, pymunk.Circle(bad, 0.1))
     with pytest.raises(AssertionError, match="Dynamic bodies must have a mass > 0"):
         states.step(0.01)
+    with pytest.raises(RuntimeError, match="holds 2 bodies, BodyStates was built for 1"):
+        states.read()  # its arrays are sized for one body: Chipmunk would write past them
+
+
+@pytest.mark.parametrize("fast", [True, False])
+def test_what_a_contact_callback_changes_is_done_as_space_step_does_it(fast):
+    space = pymunk.Space()
+    ball = pymunk.Body(1.0, 0.1)
+    ball.velocity = (2.0, 0.0)
+    shape = pymunk.Circle(ball, 0.2)
+    shape.collision_type = 1
+    space.add(ball, shape, pymunk.Segment(space.static_body, (1, -1), (1, 1), 0))
+    states, ran, taken = BodyStates(space, [ball]), [], []
+
+    def begin(arbiter, space, data):
+        space.remove(shape)  # deferred: Chipmunk aborts on a removal inside its step
+        space.add_post_step_callback(lambda space, key: ran.append(len(taken)), "after")
+
+    space.on_collision(1, None, begin=begin)
+    step_once = states.step if fast else space.step
+    while not ran and len(taken) < 60:
+        step_once(0.01)
+        taken.append(0.01)
+    assert ran == [len(taken) - 1] and shape not in space.shapes  # in the step of the contact
+    step_once(0.01)
+    assert not space._removed_shapes  # released by the next step, as Space.step does
 
 
 def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():

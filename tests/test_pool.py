@@ -56,9 +56,13 @@ def test_a_parallel_with_the_launchers_settings_runs_on_the_warm_workers():
 
 
 @pytest.mark.slow
-def test_a_cancelled_warm_up_leaves_no_worker():
+def test_a_cancelled_warm_up_leaves_no_worker_and_the_next_parallel_runs():
+    settings = pool.parallel_settings(master("hydra.launcher.n_jobs=2"))
     warming = pool.warm(master("hydra.launcher.n_jobs=2"))
     warming.cancel()
     for process in loky_children():
         process.join(timeout=10)
     assert not loky_children()
+    pids = Parallel(**settings)(delayed(os.getpid)() for _ in range(4))  # a fresh executor
+    pool.stop_workers()
+    assert os.getpid() not in pids and not loky_children()
