@@ -65,7 +65,8 @@ class BodyStates:
         self._in.set_float_buf(self._storage)
         self._out.set_float_buf(self.forces)  # pymunk reads this array itself, no copy
         # What pymunk.batch.get_space_bodies and set_space_bodies build on every call, once.
-        self._c_space, self._count = space._space, len(space._bodies)
+        self._c_space, self._threaded = space._space, space.threaded  # fixed at construction
+        self._bodies, self._count = space._bodies, len(space._bodies)
         self._get = (
             _batched(STATE, self._in),
             ffi.addressof(lib, "pmSpaceBodyGetIteratorFuncBatched"),
@@ -109,7 +110,8 @@ class BodyStates:
     def read(self) -> np.ndarray:
         """(n_bodies, stride) records, ``columns`` says where each value is: ``records``, which
         the next ``read`` overwrites (``pymunk.batch.get_space_bodies``)."""
-        self._same_bodies()
+        if len(self._bodies) != self._count:
+            raise self._changed()
         data, visit = self._get
         data.floatArray.num = 0
         lib.cpSpaceEachBody(self._c_space, visit, data)
@@ -117,20 +119,18 @@ class BodyStates:
 
     def write_forces(self) -> None:
         """Hand ``forces`` to pymunk, one row per body in the same order as ``read``
-        (``pymunk.batch.set_space_bodies``)."""
-        self._same_bodies()
+        (``pymunk.batch.set_space_bodies``), after a ``read`` of the same bodies."""
         data, visit = self._set
         data.floatArray.num = 0
         lib.cpSpaceEachBody(self._c_space, visit, data)
 
-    def _same_bodies(self) -> None:
-        """Refuse to read or write once bodies were added or removed: the arrays are sized for
+    def _changed(self) -> RuntimeError:
+        """The error of a ``read`` once bodies were added or removed: the arrays are sized for
         the bodies there were, and Chipmunk would write past them."""
-        if len(self.space._bodies) != self._count:
-            raise RuntimeError(
-                f"the space holds {len(self.space._bodies)} bodies, BodyStates was built for "
-                f"{self._count}: build a new BodyStates after adding or removing bodies"
-            )
+        return RuntimeError(
+            f"the space holds {len(self._bodies)} bodies, BodyStates was built for "
+            f"{self._count}: build a new BodyStates after adding or removing bodies"
+        )
 
     def step(self, dt: float) -> None:
         """``space.step(dt)``: straight into Chipmunk when pymunk has nothing queued for it.
@@ -140,7 +140,7 @@ class BodyStates:
         is then done by ``Space.step(0)``, which runs pymunk's own bookkeeping and no physics
         (Chipmunk does not step a zero time step)."""
         space = self.space
-        if _queued(space):
+        if self._threaded or _queued(space):
             space.step(dt)
             return
         space._locked = True
@@ -148,16 +148,20 @@ class BodyStates:
             lib.cpSpaceStep(self._c_space, dt)
         finally:
             space._locked = False
-        if _queued(space):
+        if space._add_later or space._remove_later or space._post_step_callbacks:
             space.step(0.0)
 
 
 def _queued(space: pymunk.Space) -> bool:
     """Whether ``Space.step`` has work of its own to do besides Chipmunk's step: new bodies to
-    check, changes deferred during a step, removed shapes to release, post-step callbacks, or
-    the threaded solver."""
-    pending = space._bodies_to_check, space._add_later, space._remove_later, space._removed_shapes
-    return any(pending) or bool(space._post_step_callbacks) or space.threaded
+    check, changes deferred during a step, removed shapes to release, post-step callbacks."""
+    return bool(
+        space._bodies_to_check
+        or space._add_later
+        or space._remove_later
+        or space._removed_shapes
+        or space._post_step_callbacks
+    )
 
 
 def _batched(fields: batch.BodyFields, buffer: batch.Buffer):
