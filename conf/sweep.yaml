@@ -12,6 +12,8 @@ defaults:
 # sweeps (condition=sim_front,real_front); conf/experiment/ holds a whole study: name, grid, default.
   - override hydra/launcher: joblib   # one worker per core (hydra.launcher.n_jobs=-1); or basic,
                                       # submitit_local, submitit_slurm, ray
+  - override hydra/sweeper: planned   # the basic sweeper's grid, longest checked jobs first
+                                      # (conf/hydra/sweeper/planned.yaml)
 
 name: sweep                      # results/<name>/<timestamp>_<pid>/
 reference: fuzzy                 # agent label every other agent is compared against

@@ -62,6 +62,10 @@ QUOTING = (
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
 
+GRID_SWEEPERS = ("basic", "planned")
+"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic sweeper, and ours
+(``conf/hydra/sweeper/planned.yaml``), which only orders the basic one's jobs."""
+
 N_JOBS = Rule(int, ge=-1)
 """joblib's worker count: -1 for one per core, else at least 1 (0 is refused below)."""
 
@@ -187,7 +191,7 @@ def preflight(
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node), which raises ``ConfigError`` for bad input; then check the launcher, the results
     folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
-    Hydra flags or another sweeper than the basic one is configured. Jobs that differ only in
+    Hydra flags or a sweeper other than ``GRID_SWEEPERS`` is configured. Jobs that differ only in
     plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
     composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
     command line, if the caller has it."""
@@ -200,7 +204,7 @@ def preflight(
     with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
-        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
+        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") not in GRID_SWEEPERS:
             return None
         if multirun:
             jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)

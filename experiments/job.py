@@ -143,7 +143,7 @@ def parts(cfg: DictConfig) -> int:
     return 1 if chunk is None else math.ceil(seeds / COUNT.check(chunk, "chunk"))
 
 
-def _seeds(cfg: DictConfig) -> range:
+def seeds_of(cfg: DictConfig) -> range:
     """The episode seeds of this job: ``seeds`` from ``seed_offset`` on, or, with ``chunk``,
     the ``part``-th run of ``chunk`` of them; each key checked first."""
     count = parts(cfg)
@@ -165,7 +165,7 @@ def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     ``built`` holds the settings of the dry builds already made by this check (and gets this
     job's): an environment or controller built from the same settings is not built again, so
     that a sweep's chunks of one condition, or conditions sharing an agent, cost one build."""
-    _seeds(cfg)
+    seeds_of(cfg)
     correction = cfg.get("correction", "holm")
     if correction not in CORRECTIONS:
         raise ConfigError(
@@ -206,7 +206,7 @@ def run_episodes(
     With ``frames`` (a list) the first episode's rendered frames are appended to it.
     ``on_episode(done, total)`` is called after each episode.
     """
-    seeds = _seeds(cfg)
+    seeds = seeds_of(cfg)
     env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
     rows, episodes = [], []
     try:
@@ -268,7 +268,7 @@ def run_job(cfg: DictConfig, folder: Path, name: str) -> JobResult:
     folder.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     try:
-        with progress.Heartbeat(name, len(_seeds(cfg))) as beat:
+        with progress.Heartbeat(name, len(seeds_of(cfg))) as beat:
             frame, episodes = run_episodes(cfg, on_episode=beat.episode)
         keys = [f"{cfg.agent.label}/{episode.rows[0]['seed']}" for episode in episodes]
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))

@@ -35,7 +35,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
-from experiments import callbacks, cli, job, pool, progress
+from experiments import callbacks, cli, job, pool, progress, schedule
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -146,6 +146,7 @@ def launch(config_name: str, argv: list[str]) -> int:
         plan = cli.preflight(config_name, argv, check_job, master)
         if plan is not None:
             check_reference(plan, argv)
+            schedule.remember(plan.jobs)
         if warming is not None:
             warming.join()
     except BaseException:

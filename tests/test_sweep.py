@@ -188,11 +188,11 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
 @pytest.mark.parametrize(("seeds", "chunk"), [(30, 10), (30, 7), (5, 1), (3, 5)])
 def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
     cfg = OmegaConf.create({"seeds": seeds, "seed_offset": 4, "chunk": chunk, "part": 0})
-    runs = [job._seeds(OmegaConf.merge(cfg, {"part": k})) for k in range(job.parts(cfg))]
+    runs = [job.seeds_of(OmegaConf.merge(cfg, {"part": k})) for k in range(job.parts(cfg))]
     assert [s for run in runs for s in run] == list(range(4, 4 + seeds))
     assert max(len(run) for run in runs) - min(len(run) for run in runs) <= chunk - 1
     with pytest.raises(ConfigError, match="is past the last"):
-        job._seeds(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
+        job.seeds_of(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
 
 
 def test_agent_and_other_overrides_keep_conditions_apart():

@@ -1,0 +1,69 @@
+"""The order a sweep's jobs start in, and which of them its checks have composed already.
+
+Hydra's basic sweeper composes every job's config once more before it launches the batch
+(``validate_batch_is_legal``), in the sweep's main process, while the workers wait; and it hands
+the jobs to the launcher in grid order. ``cli.preflight`` has composed and checked every job
+already, so ``sweep.launch`` records them here (``remember``), and the sweeper of
+``conf/hydra/sweeper/planned.yaml`` (``hydra_plugins.sur_sweeper``) uses the record: it does
+not compose those jobs again, and it starts the longest first. The joblib launcher gives a
+worker the next job when it ends one, so the short jobs, last, fill the time in which the
+other workers end theirs (longest processing time first, Graham 1969). Results do not depend
+on the order: the aggregate sorts the rows. A job not in the record (another entry point, a
+config the checks did not see) leaves its batch to the basic sweeper's own order and checks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from omegaconf import DictConfig, ListConfig
+
+from experiments import job
+
+_planned: dict[tuple[str, ...], float] = {}
+"""Task overrides of each job the checks composed -> its expected cost (``expected_cost``)."""
+
+
+def expected_cost(cfg: DictConfig) -> float:
+    """A job's relative cost, to order jobs by: its simulated robot-seconds (episodes x robots x
+    episode time limit) times the bodies each robot's sonar and contacts see (robots, static
+    and moving obstacles). A proxy for the order only: episodes that end early cost less."""
+    scenario = cfg.scenario
+    robots = max(1, _count(scenario.get("robots", 1) if cfg.robots is None else cfg.robots))
+    obstacles = _count(scenario.get("obstacles") if cfg.obstacles is None else cfg.obstacles)
+    movers = _count(scenario.get("movers"))
+    time_limit_s = float(cfg.env.get("max_time_s") or scenario.get("max_time_s") or 1.0)
+    return len(job.seeds_of(cfg)) * robots * time_limit_s * (robots + obstacles + movers)
+
+
+def _count(value: Any) -> int:
+    """A count given as a number, or as the list of the things counted (null: none)."""
+    if value is None:
+        return 0
+    return len(value) if isinstance(value, ListConfig | list) else int(value)
+
+
+def task_overrides(overrides: Sequence[str]) -> tuple[str, ...]:
+    """A job's overrides as Hydra's sweeper lists them: without the ``hydra`` ones."""
+    return tuple(o for o in overrides if not o.lstrip("+~").startswith(("hydra.", "hydra/")))
+
+
+def remember(jobs: Sequence[tuple[Sequence[str], DictConfig]]) -> None:
+    """Record the sweep's checked jobs (``cli.Plan.jobs``) and their expected costs, replacing
+    any earlier record of this process."""
+    _planned.clear()
+    _planned.update({task_overrides(o): expected_cost(cfg) for o, cfg in jobs})
+
+
+def checked(batch: Sequence[Sequence[str]]) -> bool:
+    """Whether every job of ``batch`` (task overrides, as the sweeper makes them) is recorded."""
+    return all(tuple(overrides) in _planned for overrides in batch)
+
+
+def ordered(batch: Sequence[Sequence[str]]) -> list[Sequence[str]]:
+    """``batch``, longest expected job first (ties keep their order), if every job of it is
+    recorded; else as it is."""
+    if not checked(batch):
+        return list(batch)
+    return sorted(batch, key=lambda overrides: -_planned[tuple(overrides)])
