@@ -15,10 +15,13 @@ its exit status from that file.
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import json
 import logging
 import os
 import sys
+import threading
+import time
 from pathlib import Path
 from typing import Any
 
@@ -194,6 +197,28 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
     return "\n".join(lines)
 
 
+AGGREGATE_IMPORTS = ("scipy.stats", "experiments.figures")
+"""The aggregate's slowest imports: the statistics and matplotlib (0.3-0.4 s each)."""
+
+IDLE_POLL_S = 0.1
+"""How often ``import_when_idle`` reads the progress file (s)."""
+
+
+def import_when_idle(sweep_dir: Path, workers: int) -> None:
+    """In a thread of the sweep's main process: import ``AGGREGATE_IMPORTS`` as soon as fewer
+    jobs are left than ``workers``. A worker then has no next job, and its core is free; the
+    aggregate, when the last job ends, finds the modules loaded. Returns early if the sweep's
+    progress file goes or does not count its jobs."""
+    try:
+        while (left := progress.jobs_left(sweep_dir)) is not None and left >= workers:
+            time.sleep(IDLE_POLL_S)
+    except OSError:
+        return
+    if left is not None:
+        for module in AGGREGATE_IMPORTS:
+            importlib.import_module(module)
+
+
 class Aggregate(Callback):
     """Writes and prints the sweep's tables when the multirun ends (see the module's doc)."""
 
@@ -204,6 +229,14 @@ class Aggregate(Callback):
         params = OmegaConf.to_container(config.hydra.sweeper.params or {})
         jobs = grid(params, list(config.hydra.overrides.task))
         progress.start(Path(config.hydra.sweep.dir), None if jobs is None else len(jobs))
+        workers = pool.workers(config)
+        if jobs is not None and workers > 1:
+            threading.Thread(
+                target=import_when_idle,
+                args=(Path(config.hydra.sweep.dir), workers),
+                name="sur-aggregate-imports",
+                daemon=True,
+            ).start()
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)

@@ -44,6 +44,15 @@ def parallel_settings(master: DictConfig) -> dict[str, Any] | None:
     return settings if joblib.effective_n_jobs(n_jobs) > 1 else None
 
 
+def workers(master: DictConfig) -> int:
+    """How many joblib workers the sweep whose master config is ``master`` runs its jobs in;
+    1 for a single one, or for another launcher."""
+    from joblib import effective_n_jobs
+
+    settings = parallel_settings(master)
+    return 1 if settings is None else effective_n_jobs(settings["n_jobs"])
+
+
 class Warm:
     """The thread that starts and warms the workers (``warm``)."""
 
