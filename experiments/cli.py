@@ -16,6 +16,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import dataclasses
+import gc
 import itertools
 import os
 import re
@@ -130,17 +131,23 @@ def bad_input_exits() -> Iterator[None]:
 
 def main(entry: Callable[[], int | None]) -> None:
     """Run ``entry`` and exit with its status (None: 0), with ``BAD_INPUT`` and one line for
-    bad input, or with ``INTERRUPTED`` and one line after Ctrl-C."""
+    bad input, or with ``INTERRUPTED`` and one line after Ctrl-C.
+
+    Before it exits, the objects still alive are frozen (``gc.freeze``), so that the
+    interpreter's last garbage collection does not walk everything the run has loaded (pandas,
+    scipy, numba, matplotlib): 0.4 s of every sweep's exit. Files, logs and ``atexit`` handlers
+    are closed and run as usual."""
     try:
         status = entry()
     except BAD_INPUT_ERRORS as error:
         if full_errors():
             raise
         print(f"error: {one_line(error)}", file=sys.stderr)
-        sys.exit(BAD_INPUT)
+        status = BAD_INPUT
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
-        sys.exit(INTERRUPTED)
+        status = INTERRUPTED
+    gc.freeze()
     sys.exit(status or 0)
 
 
