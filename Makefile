@@ -16,14 +16,19 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 # Each install ends with the warm-up: every numba kernel compiled once, in one process, and
-# cached beside its module, so that no sweep worker or test process compiles it again.
+# cached beside its module, so that no sweep worker or test process compiles it again. The
+# project's own modules are byte-compiled too, as pip does for every package it installs but an
+# editable one: a sweep's processes then load them instead of compiling them (0.1 s each).
+PACKAGES := sandbox agents experiments conf hydra_plugins
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e .
+	$(PY) -m compileall -q $(PACKAGES)
 	$(PY) -m sandbox.warmup
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e ".[dev,rl,orca]"  # rl: torch pinned (see pyproject.toml)
+	$(PY) -m compileall -q $(PACKAGES)
 	$(PY) -m sandbox.warmup
 	touch $@ $(STAMP)
 
