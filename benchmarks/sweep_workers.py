@@ -9,7 +9,9 @@ The ceiling: the same jobs' episodes, composed and run in one plain process (no 
 no tables or figures), alone and two copies at once, in the same alternating rounds. Two copies
 do twice the work; if the cores did not slow each other down they would take as long as one.
 ``2 x alone / together`` (medians) is the most any parallel sweep of these jobs can gain on
-this machine: the bound a zero fixed cost and perfectly balanced workers would reach.
+this machine: the bound a zero fixed cost and perfectly balanced workers would reach. Both
+ratios are also given round by round: a round's runs follow each other, so the machine's
+drifting pace (a shared virtual machine) changes less within a pair than between rounds.
 
 Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
 """
@@ -95,11 +97,20 @@ def main() -> None:
         print(f"  {n_jobs} worker(s): {shown(times)}")
     ratio = statistics.median(walls[1]) / statistics.median(walls[2])
     print(f"  2 workers are {ratio:.2f} times faster than 1 (medians)")
+    print(f"  round by round: {paired(walls[1], walls[2])}")
     print("ceiling, the jobs' episodes in plain processes:")
     print(f"  one alone: {shown(plain[1])}")
     print(f"  two copies at once: {shown(plain[2])}")
     ceiling = 2 * statistics.median(plain[1]) / statistics.median(plain[2])
     print(f"  two cores give at most {ceiling:.2f} times one on these jobs (medians)")
+    print(f"  round by round: {paired([2 * t for t in plain[1]], plain[2])}")
+
+
+def paired(slow: list[float], fast: list[float]) -> str:
+    """The ratio of each round's two wall times, and their median: the machine's pace drifts
+    between rounds less than within one, so the pairs compare like with like."""
+    ratios = [a / b for a, b in zip(slow, fast, strict=True)]
+    return f"{', '.join(f'{r:.2f}' for r in ratios)} (median {statistics.median(ratios):.2f})"
 
 
 def shown(times: list[float]) -> str:
