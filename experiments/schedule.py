@@ -17,9 +17,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from omegaconf import DictConfig, ListConfig
+from omegaconf import DictConfig
 
 from experiments import job
+from sandbox.scenarios import mover_entries
 
 _planned: dict[tuple[str, ...], float] = {}
 """Task overrides of each job the checks composed -> its expected cost (``expected_cost``)."""
@@ -28,12 +29,16 @@ _planned: dict[tuple[str, ...], float] = {}
 def expected_cost(cfg: DictConfig) -> float:
     """A job's relative cost, to order jobs by: its simulated robot-seconds (episodes x robots x
     episode time limit) times the bodies each robot's sonar and contacts see (robots, static
-    and moving obstacles). A proxy for the order only: episodes that end early cost less."""
-    scenario = cfg.scenario
-    robots = max(1, _count(scenario.get("robots", 1) if cfg.robots is None else cfg.robots))
-    obstacles = _count(scenario.get("obstacles") if cfg.obstacles is None else cfg.obstacles)
-    movers = _count(scenario.get("movers"))
-    time_limit_s = float(cfg.env.get("max_time_s") or scenario.get("max_time_s") or 1.0)
+    and moving obstacles). A proxy for the order only: it knows nothing of the agent, and
+    episodes that end early cost less; jobs of equal cost keep the grid's order."""
+    settings = job.env_kwargs(cfg)
+    scenario = settings["scenario"]
+    robots = settings["robots"]
+    robots = max(1, _count(scenario.get("robots", 1) if robots is None else robots))
+    obstacles = settings["obstacles"]
+    obstacles = _count(scenario.get("obstacles") if obstacles is None else obstacles)
+    movers = len(mover_entries(scenario))
+    time_limit_s = float(settings.get("max_time_s") or scenario.get("max_time_s") or 1.0)
     return len(job.seeds_of(cfg)) * robots * time_limit_s * (robots + obstacles + movers)
 
 
@@ -41,7 +46,7 @@ def _count(value: Any) -> int:
     """A count given as a number, or as the list of the things counted (null: none)."""
     if value is None:
         return 0
-    return len(value) if isinstance(value, ListConfig | list) else int(value)
+    return len(value) if isinstance(value, list | tuple) else int(value)
 
 
 def task_overrides(overrides: Sequence[str]) -> tuple[str, ...]:

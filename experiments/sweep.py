@@ -146,7 +146,7 @@ def launch(config_name: str, argv: list[str]) -> int:
         plan = cli.preflight(config_name, argv, check_job, master)
         if plan is not None:
             check_reference(plan, argv)
-            schedule.remember(plan.jobs)
+        schedule.remember([] if plan is None else plan.jobs)
         if warming is not None:
             warming.join()
     except BaseException:

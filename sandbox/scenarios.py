@@ -87,7 +87,7 @@ def _override(key: str, value: Any, cfg: dict[str, Any]) -> Any:
     if key == "obstacles":
         return value if isinstance(value, list | tuple) else _obstacle_count({key: value})
     if key == "obstacle_speed":
-        if not _mover_entries(cfg):
+        if not mover_entries(cfg):
             raise ConfigError(
                 f"obstacle_speed={show(value)} cannot be set in scenario {cfg['name']!r}: "
                 "it has no moving obstacles"
@@ -216,7 +216,7 @@ def _path_points(movers: list[MoverSpec], spacing_m: float = 0.2) -> list[tuple[
     return points
 
 
-def _mover_entries(cfg) -> list:
+def mover_entries(cfg) -> list:
     """The movers' config entries: ``movers``, or ``mover_variants[mover_variant]``."""
     variants = cfg.get("mover_variants")
     if not variants:
@@ -231,7 +231,7 @@ def _mover_entries(cfg) -> list:
 
 
 def _movers(cfg, rng, hull, bounds) -> list[MoverSpec]:
-    movers_cfg = _mover_entries(cfg)
+    movers_cfg = mover_entries(cfg)
     speed = SPEED.check(cfg.get("obstacle_speed", 0.0), "obstacle_speed") if movers_cfg else 0.0
     delay_max = _number(_table(cfg, "jitter"), "mover_delay_s", ge=0, le=3600, unit="s")
     movers = []

@@ -9,14 +9,19 @@ import threading
 import pytest
 from hydra.core.plugins import Plugins
 from hydra.utils import get_class
+from omegaconf import open_dict
 
 from experiments import callbacks, cli, progress, schedule
 from tests.test_sweep import TINY, sweep
 
 
 def job(*overrides: str):
-    """A job's overrides and its composed config."""
-    return list(overrides), cli.master_config("sweep", list(overrides))
+    """A job's overrides and its composed config, without the ``hydra`` node (as
+    ``cli.preflight`` gives it)."""
+    cfg = cli.master_config("sweep", list(overrides))
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return list(overrides), cfg
 
 
 @pytest.fixture(autouse=True)
@@ -34,6 +39,8 @@ def test_more_obstacles_seeds_and_robots_cost_more():
     # 4 robots in the ring of conf/scenario/multi.yaml: 6 obstacles, 1 mover, 4 robots each
     multi = schedule.expected_cost(job("scenario=multi", "env.max_time_s=240")[1])
     assert multi == pytest.approx(base * 4 * (4 + 6 + 1) / 21)
+    front = job("scenario=front")[1]  # one robot and the mover its reading selects
+    assert schedule.expected_cost(front) == pytest.approx(30 * front.scenario.max_time_s * 2)
 
 
 def test_the_longest_recorded_jobs_start_first_and_ties_keep_their_order():
@@ -109,9 +116,10 @@ def test_the_aggregates_imports_wait_until_a_worker_has_no_next_job(tmp_path, mo
     assert not thread.is_alive() and imported == ["json", "csv"]
 
 
-def test_the_aggregates_imports_are_not_waited_for_without_a_job_count(tmp_path, monkeypatch):
+@pytest.mark.parametrize("lines", ['{"started": 0}\n', '{"jobs": 3, "started": 0}\n{"job": "a'])
+def test_an_unreadable_progress_file_imports_nothing(tmp_path, monkeypatch, lines):
     imported = []
     monkeypatch.setattr(callbacks.importlib, "import_module", imported.append)
-    progress.start(tmp_path, None)
+    (tmp_path / progress.FILE).write_text(lines)  # no job count; a line half written
     callbacks.import_when_idle(tmp_path, 2)
-    assert imported == [] and progress.jobs_left(tmp_path) is None
+    assert imported == []
