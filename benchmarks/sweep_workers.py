@@ -108,7 +108,7 @@ def main() -> None:
 
 def paired(slow: list[float], fast: list[float]) -> str:
     """The ratio of each round's two wall times, and their median: the machine's pace drifts
-    between rounds less than within one, so the pairs compare like with like."""
+    less within a round than between rounds, so the pairs compare like with like."""
     ratios = [a / b for a, b in zip(slow, fast, strict=True)]
     return f"{', '.join(f'{r:.2f}' for r in ratios)} (median {statistics.median(ratios):.2f})"
 

@@ -198,7 +198,7 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
 
 
 AGGREGATE_IMPORTS = ("scipy.stats", "experiments.figures")
-"""The aggregate's slowest imports: the statistics and matplotlib (0.3-0.4 s each)."""
+"""The aggregate's slowest imports: the statistics and matplotlib (0.6-0.8 s together)."""
 
 IDLE_POLL_S = 0.1
 """How often ``import_when_idle`` reads the progress file (s)."""
@@ -207,16 +207,15 @@ IDLE_POLL_S = 0.1
 def import_when_idle(sweep_dir: Path, workers: int) -> None:
     """In a thread of the sweep's main process: import ``AGGREGATE_IMPORTS`` as soon as fewer
     jobs are left than ``workers``. A worker then has no next job, and its core is free; the
-    aggregate, when the last job ends, finds the modules loaded. Returns early if the sweep's
-    progress file goes or does not count its jobs."""
+    aggregate, when the last job ends, finds the modules loaded. Gives up, importing nothing,
+    if the sweep's progress file cannot be read."""
     try:
-        while (left := progress.jobs_left(sweep_dir)) is not None and left >= workers:
+        while progress.jobs_left(sweep_dir) >= workers:
             time.sleep(IDLE_POLL_S)
-    except OSError:
+    except (OSError, ValueError, TypeError):  # gone, a line half written, no job count
         return
-    if left is not None:
-        for module in AGGREGATE_IMPORTS:
-            importlib.import_module(module)
+    for module in AGGREGATE_IMPORTS:
+        importlib.import_module(module)
 
 
 class Aggregate(Callback):
