@@ -211,6 +211,13 @@ def wait_for(predicate, timeout: float) -> bool:
     return False
 
 
+def default_sigint() -> None:
+    """In the sweep's child process: Ctrl-C's default action, even when the tests were started
+    in the background of a shell (which starts them with SIGINT ignored, and Python then sets no
+    KeyboardInterrupt handler)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_path):
     args = [*TINY, "obstacles=10,20", "hydra/launcher=basic"]
     env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}
@@ -221,6 +228,7 @@ def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_p
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=default_sigint,
     )
     try:
         assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/job.json")), 120)
