@@ -33,10 +33,13 @@ def expected_cost(cfg: DictConfig) -> float:
     episodes that end early cost less; jobs of equal cost keep the grid's order."""
     settings = job.env_kwargs(cfg)
     scenario = settings["scenario"]
-    robots = settings["robots"]
-    robots = max(1, _count(scenario.get("robots", 1) if robots is None else robots))
-    obstacles = settings["obstacles"]
-    obstacles = _count(scenario.get("obstacles") if obstacles is None else obstacles)
+
+    def given(key: str) -> Any:
+        """The top-level override of ``key`` if set, else the scenario's own value."""
+        return scenario.get(key) if settings[key] is None else settings[key]
+
+    robots = max(1, _count(given("robots")))
+    obstacles = _count(given("obstacles"))
     movers = len(mover_entries(scenario))
     time_limit_s = float(settings.get("max_time_s") or scenario.get("max_time_s") or 1.0)
     return len(job.seeds_of(cfg)) * robots * time_limit_s * (robots + obstacles + movers)
