@@ -10,7 +10,8 @@ defaults:
   - experiment: null             # a study as a set of overrides (conf/experiment), e.g. paper_fig8
 # conf/condition/ holds one setting of the world (scenario, sonar, current), a value an experiment
 # sweeps (condition=sim_front,real_front); conf/experiment/ holds a whole study: name, grid, default.
-  - override hydra/launcher: joblib   # one worker per core (hydra.launcher.n_jobs=-1); or basic,
+  - override hydra/launcher: forked   # one forked worker per core (hydra.launcher.n_jobs=-1;
+                                      # conf/hydra/launcher/forked.yaml); or joblib, basic,
                                       # submitit_local, submitit_slurm, ray
   - override hydra/sweeper: planned   # the basic sweeper's grid, longest checked jobs first
                                       # (conf/hydra/sweeper/planned.yaml)

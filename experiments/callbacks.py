@@ -4,7 +4,7 @@
 file's header; when it ends it gathers every job folder of the sweep (jobs that finished, now
 or in an earlier run into the same folder, and jobs that failed) and writes, into the sweep
 folder, ``episodes.csv`` (all rows), ``summary``, ``comparison`` (each as .csv, .md, .tex),
-``verdict.txt`` and the figures (drawn by the joblib launcher's workers when it has several),
+``verdict.txt`` and the figures (drawn by forked workers when the sweep has several),
 and prints the summary, the verdicts and the failed jobs.
 It refuses to pool two rows of the same (condition, agent, seed, robot): that means two studies
 share the folder. Hydra 1.3 turns an exception in a callback into a warning, so the sweep's
@@ -20,8 +20,6 @@ import json
 import logging
 import os
 import sys
-import threading
-import time
 from pathlib import Path
 from typing import Any
 
@@ -141,14 +139,14 @@ def figures(
     episodes: pd.DataFrame,
     summary: pd.DataFrame,
     scenes,
-    parallel: dict[str, Any] | None = None,
+    workers: int = 1,
 ) -> None:
-    """The figures of ``experiments.figures`` in ``folder/figures``, drawn by the workers of
-    ``parallel`` if given (``make_figures``); a warning if they fail."""
+    """The figures of ``experiments.figures`` in ``folder/figures``, drawn by ``workers``
+    forked processes (``make_figures``); a warning if they fail."""
     try:
         from experiments.figures import make_figures
 
-        make_figures(folder, episodes, summary, scenes, parallel)
+        make_figures(folder, episodes, summary, scenes, workers)
     except Exception as error:  # a figure must never cost the tables
         log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
 
@@ -157,10 +155,10 @@ def aggregate(
     sweep_dir: Path,
     reference: str = "fuzzy",
     correction: str = "holm",
-    parallel: dict[str, Any] | None = None,
+    workers: int = 1,
 ) -> Outcome:
     """Gather the sweep's job folders and write its tables and figures into ``sweep_dir``, the
-    figures drawn by the workers of ``parallel`` (``joblib.Parallel``'s keyword arguments)."""
+    figures drawn by ``workers`` forked processes."""
     episodes, scenes, failed = collect(sweep_dir)
     summary = comparison = pd.DataFrame()
     verdicts: list[str] = []
@@ -173,7 +171,7 @@ def aggregate(
         write_table(summary, sweep_dir / "summary", tables.compact_summary(summary))
         write_table(comparison, sweep_dir / "comparison")
         (sweep_dir / "verdict.txt").write_text("".join(f"{line}\n" for line in verdicts))
-        figures(sweep_dir, episodes, summary, scenes, parallel)
+        figures(sweep_dir, episodes, summary, scenes, workers)
     marker = sweep_dir / job.FAILED
     if failed:
         formats.write_json(failed, marker)
@@ -200,20 +198,11 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
 AGGREGATE_IMPORTS = ("scipy.stats", "experiments.figures")
 """The aggregate's slowest imports: the statistics and matplotlib (0.6-0.8 s together)."""
 
-IDLE_POLL_S = 0.1
-"""How often ``import_when_idle`` reads the progress file (s)."""
 
-
-def import_when_idle(sweep_dir: Path, workers: int) -> None:
-    """In a thread of the sweep's main process: import ``AGGREGATE_IMPORTS`` as soon as fewer
-    jobs are left than ``workers``. A worker then has no next job, and its core is free; the
-    aggregate, when the last job ends, finds the modules loaded. Gives up, importing nothing,
-    if the sweep's progress file cannot be read."""
-    try:
-        while progress.jobs_left(sweep_dir) >= workers:
-            time.sleep(IDLE_POLL_S)
-    except (OSError, ValueError, TypeError):  # gone, a line half written, no job count
-        return
+def import_aggregate() -> None:
+    """Import ``AGGREGATE_IMPORTS``: what the forked launcher's main process does on the core
+    a worker leaves free at the end of a sweep (``when_idle``), so that the aggregate, when the
+    last job ends, finds the modules loaded."""
     for module in AGGREGATE_IMPORTS:
         importlib.import_module(module)
 
@@ -228,27 +217,19 @@ class Aggregate(Callback):
         params = OmegaConf.to_container(config.hydra.sweeper.params or {})
         jobs = grid(params, list(config.hydra.overrides.task))
         progress.start(Path(config.hydra.sweep.dir), None if jobs is None else len(jobs))
-        workers = pool.workers(config)
-        if jobs is not None and workers > 1:
-            threading.Thread(
-                target=import_when_idle,
-                args=(Path(config.hydra.sweep.dir), workers),
-                name="sur-aggregate-imports",
-                daemon=True,
-            ).start()
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
         try:
-            self.finish(sweep_dir, pool.parallel_settings(config))
+            self.finish(sweep_dir, pool.workers(config))
         except Exception as error:  # recorded for the exit status, said in one line
             message = f"{type(error).__name__}: {first_line(error)}"
             formats.write_json({"aggregate": message}, sweep_dir / job.FAILED)
             print(f"error: the tables were not written: {message}", file=sys.stderr, flush=True)
 
-    def finish(self, sweep_dir: Path, parallel: dict[str, Any] | None = None) -> Outcome:
-        """Aggregate the sweep, its figures drawn by the launcher's workers (``parallel``), and
-        print its report; what it found."""
-        outcome = aggregate(sweep_dir, self.reference, self.correction, parallel)
+    def finish(self, sweep_dir: Path, workers: int = 1) -> Outcome:
+        """Aggregate the sweep, its figures drawn by ``workers`` forked processes, and print
+        its report; what it found."""
+        outcome = aggregate(sweep_dir, self.reference, self.correction, workers)
         print(report(outcome, sweep_dir), flush=True)
         return outcome

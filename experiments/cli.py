@@ -68,7 +68,8 @@ GRID_SWEEPERS = ("basic", "planned")
 (``conf/hydra/sweeper/planned.yaml``), which only orders the basic one's jobs."""
 
 N_JOBS = Rule(int, ge=-1)
-"""joblib's worker count: -1 for one per core, else at least 1 (0 is refused below)."""
+"""The forked and joblib launchers' worker count: -1 for one per core, else at least 1 (0 is
+refused below)."""
 
 
 def register_resolvers() -> None:
@@ -324,8 +325,11 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 
 
 def _check_launcher(master: DictConfig) -> None:
-    """The joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker per core."""
-    if master.hydra.runtime.choices.get("hydra/launcher") != "joblib":
+    """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
+    per core."""
+    from experiments.pool import PARALLEL_LAUNCHERS
+
+    if master.hydra.runtime.choices.get("hydra/launcher") not in PARALLEL_LAUNCHERS:
         return
     n_jobs = master.hydra.launcher.get("n_jobs")
     try:

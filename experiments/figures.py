@@ -24,7 +24,6 @@ import math
 import re
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import Any
 
 import matplotlib as mpl
 import numpy as np
@@ -44,6 +43,7 @@ from experiments.figure_style import (
     wrapped,
 )
 from experiments.metrics import Trajectory, cross_track_series
+from experiments.pool import fork_map
 from experiments.tables import condition_keys
 from experiments.trajectory_figure import trajectory_figure
 
@@ -298,7 +298,7 @@ def make_figures(
     episodes: pd.DataFrame,
     summary: pd.DataFrame,
     scenes_and_trajectories: dict[str, tuple[Geometry, list[Trajectory]]],
-    parallel: dict[str, Any] | None = None,
+    workers: int = 1,
 ) -> list[Path]:
     """Write the sweep's figures into ``folder/figures/`` as PNG and PDF; the paths written.
 
@@ -307,8 +307,8 @@ def make_figures(
     ``episode_key(job, agent, seed)`` to an episode's scene and trajectories (as
     ``episode.load_episodes`` reads them). Episodes without an entry are left out of the
     trajectory and cross-track figures; a condition with none gets no trajectory figure.
-    With ``parallel`` (``joblib.Parallel``'s keyword arguments: the sweep's own workers) each
-    figure is drawn and saved by a worker; the files are the same bytes either way.
+    With ``workers`` > 1 the figures are drawn and saved by that many processes forked from
+    this one (``pool.fork_map``); the files are the same bytes either way.
     """
     out = Path(folder) / "figures"
     out.mkdir(parents=True, exist_ok=True)
@@ -321,13 +321,7 @@ def make_figures(
     tasks.append(("path_time", path_time_figure, (summary,)))
     tasks.append(("cross_track", cross_track_figure, (runs, data)))
     tasks += [(f"sweep_{key}", sweep_figure, (summary, key)) for key in SWEPT]
-    if parallel is None:
-        written = [draw(out / name, build, args) for name, build, args in tasks]
-    else:
-        from joblib import Parallel, delayed
-
-        jobs = (delayed(draw)(out / name, build, args) for name, build, args in tasks)
-        written = Parallel(**parallel)(jobs)
+    written = fork_map(lambda task: draw(out / task[0], task[1], task[2]), tasks, workers)
     return [path for paths in written for path in paths]
 
 

@@ -1,125 +1,118 @@
-"""The joblib launcher's workers, started and warmed while the sweep's main process checks its jobs.
+"""Forked worker processes: how a sweep runs its jobs, and draws its figures, on every core.
 
-Hydra's joblib launcher runs a sweep's jobs with ``joblib.Parallel`` on loky's reusable
-executor, which a later ``Parallel`` with the same settings takes over, workers and all. Left
-to the launcher, each worker starts only once every job has been checked, then imports the
-job's modules and loads the compiled kernels at its first job: one to two seconds per worker
-in which no episode runs. ``warm`` starts the same executor at once, from a thread, with the
-launcher's own settings, and has every worker do that work while the main process composes and
-checks the jobs (``cli.preflight``). ``Warm.join`` waits for it before Hydra launches.
+A process forked from the sweep's main process starts with everything the main process holds:
+the modules it imported, the kernels it loaded and the data it gathered. The sweep's launcher
+(``hydra/launcher=forked``, ``hydra_plugins/sur_launcher``) forks its workers once the checks
+have run, so that no worker imports, compiles or is sent anything but the index of its next
+job; the aggregate draws the figures the same way, each worker finding the episodes in its
+memory. A spawned worker (loky's, the joblib launcher's) starts a new interpreter instead and
+spends 1.6 s of CPU on imports and kernels before its first job.
+
+Only Linux forks here: on macOS a forked process may crash in the system's libraries, and
+Windows cannot fork. Elsewhere ``fork_map`` runs everything in the calling process, in order.
 """
 
 from __future__ import annotations
 
-import importlib
 import logging
 import multiprocessing
-import os
-import threading
-from typing import Any
+import signal
+import sys
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from typing import Any, TypeVar
 
 from omegaconf import DictConfig, OmegaConf
 
 log = logging.getLogger(__name__)
 
-WORKER_MODULES = ("experiments.sweep", "experiments.figures")
-"""What a worker imports: the jobs' task function's module, and the figures it draws at the end."""
+T = TypeVar("T")
+R = TypeVar("R")
+
+FORKS = sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
+"""Whether ``fork_map`` forks on this platform (see the module's doc)."""
+
+PARALLEL_LAUNCHERS = ("forked", "joblib")
+"""Launchers whose ``n_jobs`` workers run on this machine."""
+
+_work: tuple[Callable[[Any], Any], Sequence[Any]] | None = None
+"""In a worker of ``fork_map``: the function and the items it maps."""
 
 
-def parallel_settings(master: DictConfig) -> dict[str, Any] | None:
-    """The ``joblib.Parallel`` keyword arguments the sweep's joblib launcher will use, made as
-    Hydra's launcher makes them; None for another launcher, or for a single worker."""
-    if OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher") != "joblib":
-        return None
-    import joblib
-    from hydra_plugins.hydra_joblib_launcher._core import process_joblib_cfg
+def cores(n_jobs: int) -> int:
+    """The worker count ``n_jobs`` stands for: itself, or one per core for -1 (as joblib counts
+    them: the CPUs this process may use, within its container's quota)."""
+    from joblib import cpu_count
 
-    settings = OmegaConf.to_container(master.hydra.launcher, resolve=True)
-    settings.pop("_target_", None)
-    settings["backend"] = "loky"  # as the launcher hard-codes it
-    process_joblib_cfg(settings)
-    n_jobs = settings.get("n_jobs")
-    if not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
-        return None  # refused by cli.preflight, with the allowed values
-    return settings if joblib.effective_n_jobs(n_jobs) > 1 else None
+    return cpu_count() if n_jobs == -1 else n_jobs
 
 
 def workers(master: DictConfig) -> int:
-    """How many joblib workers the sweep whose master config is ``master`` runs its jobs in;
-    1 for a single one, or for another launcher."""
-    from joblib import effective_n_jobs
-
-    settings = parallel_settings(master)
-    return 1 if settings is None else effective_n_jobs(settings["n_jobs"])
-
-
-class Warm:
-    """The thread that starts and warms the workers (``warm``)."""
-
-    def __init__(self, settings: dict[str, Any]) -> None:
-        self.settings = settings
-        self.pids: list[int] = []
-        self._cancelled = False
-        self._thread = threading.Thread(target=self._run, name="sur-pool-warm", daemon=True)
-        self._thread.start()
-
-    def _run(self) -> None:
-        from joblib import Parallel, delayed, effective_n_jobs
-
-        workers = effective_n_jobs(self.settings["n_jobs"])
-        if self._cancelled:
-            return
-        try:
-            self.pids = Parallel(**self.settings)(delayed(warm_worker)() for _ in range(workers))
-        except Exception as error:  # the jobs themselves will meet and report any real problem
-            if not self._cancelled:
-                log.warning("the workers were not warmed: %s: %s", type(error).__name__, error)
-
-    def join(self) -> None:
-        """Wait until every worker is warm (or the warm-up failed)."""
-        self._thread.join()
-
-    def cancel(self) -> None:
-        """End the workers now, warm or not: the sweep stops before it launches (bad input,
-        Ctrl-C), and its exit must not wait for a warm-up nobody needs."""
-        self._cancelled = True
-        while self._thread.is_alive():  # it may be starting workers right now
-            stop_workers()
-            self._thread.join(timeout=0.1)
-        stop_workers()
+    """How many processes of this machine the sweep whose master config is ``master`` runs its
+    jobs in: the forked or joblib launcher's ``n_jobs``; 1 for another launcher (basic,
+    submitit, ray) or a value ``cli.preflight`` refuses."""
+    if OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher") not in PARALLEL_LAUNCHERS:
+        return 1
+    n_jobs = OmegaConf.select(master, "hydra.launcher.n_jobs")
+    if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
+        return 1
+    return cores(n_jobs)
 
 
-def stop_workers() -> None:
-    """End the workers this process started, at once: at the end of a sweep, instead of
-    waiting at exit for the idle executor to wind down, and when a warm-up is cancelled.
-    loky's reusable executor is shut down, so that a later ``Parallel`` starts a new one."""
-    from joblib.externals.loky import reusable_executor
-    from joblib.externals.loky.backend.process import LokyProcess
+def fork_map(
+    function: Callable[[T], R],
+    items: Sequence[T],
+    workers: int,
+    idle: Callable[[], None] | None = None,
+) -> list[R]:
+    """``[function(item) for item in items]``, run by up to ``workers`` processes forked from
+    this one, each taking the next item when it ends one (so items listed first start first).
 
-    executor = getattr(reusable_executor, "_executor", None)  # loky's module-level executor
-    if executor is not None:
-        executor.shutdown(wait=True, kill_workers=True)
-    for process in multiprocessing.active_children():  # any the executor did not own yet
-        if isinstance(process, LokyProcess):
+    ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
+    results. ``idle`` runs in this process once fewer items are left than ``workers``, on the
+    core a worker leaves free. Workers ignore Ctrl-C; this process, interrupted or failing,
+    ends them before it raises. With one worker, one item, or no fork (``FORKS``), everything
+    runs here, in order, and ``idle`` is not called."""
+    if workers <= 1 or len(items) <= 1 or not FORKS:
+        return [function(item) for item in items]
+    sys.stdout.flush()  # or each worker would write what is buffered once more
+    sys.stderr.flush()
+    others = set(multiprocessing.active_children())
+    executor = ProcessPoolExecutor(
+        min(workers, len(items)),
+        mp_context=multiprocessing.get_context("fork"),
+        initializer=_adopt,
+        initargs=(function, items),
+    )
+    futures = [executor.submit(_call, index) for index in range(len(items))]  # forks them all
+    forked = [p for p in multiprocessing.active_children() if p not in others]
+    try:
+        pending = set(futures)
+        while idle is not None and len(pending) >= workers:
+            _, pending = wait(pending, return_when=FIRST_COMPLETED)
+        if idle is not None:
+            idle()
+        results = [future.result() for future in futures]
+    except BaseException:
+        executor.shutdown(wait=False, cancel_futures=True)
+        for process in forked:
             process.terminate()
+        for process in forked:
+            process.join()
+        raise
+    executor.shutdown()
+    return results
 
 
-def warm(master: DictConfig) -> Warm | None:
-    """Start and warm the workers of the sweep whose master config is ``master``, if its
-    launcher is joblib with several workers; the running warm-up, else None."""
-    settings = parallel_settings(master)
-    return None if settings is None else Warm(settings)
+def _adopt(function: Callable[[Any], Any], items: Sequence[Any]) -> None:
+    """In a new worker: keep the work it was forked with, and leave Ctrl-C to the main process."""
+    global _work
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _work = function, items
 
 
-def warm_worker() -> int:
-    """In a worker: import what a job runs and load every compiled kernel; the worker's pid.
-    From then on the worker ends itself if the sweep's main process dies (``exit_with_sweep``)."""
-    for module in WORKER_MODULES:
-        importlib.import_module(module)
-    from experiments.sweep import exit_with_sweep
-    from sandbox import warmup
-
-    exit_with_sweep()
-    warmup.warm_world()
-    warmup.warm_controllers()
-    return os.getpid()
+def _call(index: int) -> Any:
+    """In a worker: the result of the function on item ``index``."""
+    assert _work is not None, "called outside a worker of fork_map"
+    function, items = _work
+    return function(items[index])

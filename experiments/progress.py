@@ -96,12 +96,6 @@ def job_ended(sweep_dir: Path, name: str, status: str, episodes: int, seconds: f
     return f"job {len(ended)}/{header['jobs']} {own}; {sweep_rate(header, ended)}"
 
 
-def jobs_left(sweep_dir: Path) -> int | None:
-    """How many of the sweep's jobs have not ended yet; None when the count is not known."""
-    header, ended = _records(sweep_dir / FILE)
-    return header["jobs"] - len(ended) if "jobs" in header else None
-
-
 def _records(path: Path) -> tuple[dict, list[dict]]:
     """The progress file's header and its lines of ended jobs."""
     records = [json.loads(text) for text in path.read_text().splitlines()]

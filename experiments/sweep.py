@@ -8,13 +8,13 @@
 
 Before Hydra launches anything, every job's config is composed and its environment and
 controller built once (``cli.preflight``), and ``reference`` must name one of the sweep's
-agents, so bad input stops the sweep with one line; meanwhile the joblib launcher's workers
-start and warm up (``experiments.pool``), and they draw the figures at the end. The sweep
-folder is fixed then and handed to Hydra, so that the exit status and a Ctrl-C's resume
-command come from that folder's own files. Each Hydra job is one condition (``job.run_job``)
-and runs in the launcher's workers (joblib, one per core, by default;
-``hydra/launcher=basic|submitit_local|submitit_slurm|ray``); a worker on this machine exits
-within a second once the sweep's main process is gone. Results go to
+agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
+to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
+files. Each Hydra job is one condition (``job.run_job``) and runs in the launcher's workers: by
+default processes forked from this one once the checks have run, one per core
+(``hydra/launcher=forked``, ``experiments.pool``), which start with everything the checks
+loaded; or ``hydra/launcher=joblib|basic|submitit_local|submitit_slurm|ray``. A worker on this
+machine exits within a second once the sweep's main process is gone. Results go to
 ``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
 Exit status: 0, 1 if a job failed (the tables hold the others), 2 for bad input, 130 after
 Ctrl-C (with the command that resumes the sweep).
@@ -35,7 +35,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
-from experiments import callbacks, cli, job, pool, progress, schedule
+from experiments import callbacks, cli, job, progress, schedule
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -139,20 +139,11 @@ def launch(config_name: str, argv: list[str]) -> int:
     os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"  # before any worker starts
     overrides = cli.overrides_of(argv)
     master = None if overrides is None else cli.master_config(config_name, overrides)
-    warming = None if master is None else pool.warm(master)
-    try:
-        argv = argv if master is None else chunked(argv, master)
-        check_job = functools.partial(check, built=set())
-        plan = cli.preflight(config_name, argv, check_job, master)
-        if plan is not None:
-            check_reference(plan, argv)
-        schedule.remember([] if plan is None else plan.jobs)
-        if warming is not None:
-            warming.join()
-    except BaseException:
-        if warming is not None:
-            warming.cancel()
-        raise
+    argv = argv if master is None else chunked(argv, master)
+    plan = cli.preflight(config_name, argv, functools.partial(check, built=set()), master)
+    if plan is not None:
+        check_reference(plan, argv)
+    schedule.remember([] if plan is None else plan.jobs)
     if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
         argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
     sys.argv[1:] = argv  # what hydra.main reads
@@ -163,7 +154,6 @@ def launch(config_name: str, argv: list[str]) -> int:
             raise
         print(interrupted(plan, argv), file=sys.stderr)
         return cli.INTERRUPTED
-    pool.stop_workers()
     if plan is None:
         return 0
     return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0

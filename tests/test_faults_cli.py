@@ -218,8 +218,16 @@ def default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
-def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_path):
-    args = [*TINY, "obstacles=10,20", "hydra/launcher=basic"]
+@pytest.mark.parametrize(
+    "launcher",
+    [
+        [*TINY, "hydra/launcher=basic"],
+        ["seeds=4", "env.max_time_s=60", "hydra.launcher.n_jobs=2"],  # forked workers, long jobs
+    ],
+    ids=["basic", "forked"],
+)
+def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_path, launcher):
+    args = [*launcher, "obstacles=10,20"]
     env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}
     process = subprocess.Popen(
         [sys.executable, "-m", "experiments.sweep", *args],

@@ -63,6 +63,17 @@ def test_the_checkpoint_runs_through_experiments_run(checkpoint, tmp_path):
     assert rows["agent"].unique().tolist() == ["learned"] and len(rows) == 8
 
 
+def test_the_checkpoint_runs_in_a_sweep_on_forked_workers(checkpoint, tmp_path):
+    # The checks load the policy (torch) in the sweep's main process; the workers forked after
+    # them run it.
+    args = ["scenario=multi", "robots=2,4", "agent=learned", f"checkpoint={checkpoint}"]
+    args += ["seeds=2", "reference=learned", "hydra.launcher.n_jobs=2"]
+    done = entry("experiments.sweep", args, tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    rows = pd.read_csv(tmp_path / "latest" / "episodes.csv")
+    assert rows.groupby("robots").size().to_dict() == {2: 4, 4: 8}
+
+
 def test_training_is_repeatable_for_a_seed(checkpoint, tmp_path):
     from stable_baselines3 import PPO
 

@@ -4,14 +4,13 @@ imports on a freed core."""
 from __future__ import annotations
 
 import json
-import threading
 
 import pytest
 from hydra.core.plugins import Plugins
 from hydra.utils import get_class
 from omegaconf import open_dict
 
-from experiments import callbacks, cli, progress, schedule
+from experiments import cli, progress, schedule
 from tests.test_sweep import TINY, sweep
 
 
@@ -99,27 +98,3 @@ def test_a_sweep_starts_its_longest_job_first(tmp_path):
     lines = (folder / progress.FILE).read_text().splitlines()[1:]  # after the header
     ended = [json.loads(line)["job"] for line in lines]  # in the order they ran: one worker
     assert len(ended) == 2 and "obstacles=6" in ended[0] and "obstacles=2" in ended[1]
-
-
-def test_the_aggregates_imports_wait_until_a_worker_has_no_next_job(tmp_path, monkeypatch):
-    imported = []
-    monkeypatch.setattr(callbacks, "AGGREGATE_IMPORTS", ("json", "csv"))
-    monkeypatch.setattr(callbacks.importlib, "import_module", imported.append)
-    progress.start(tmp_path, 3)
-    thread = threading.Thread(target=callbacks.import_when_idle, args=(tmp_path, 2))
-    thread.start()
-    progress.job_ended(tmp_path, "a", "done", 1, 1.0)
-    thread.join(timeout=3 * callbacks.IDLE_POLL_S)
-    assert thread.is_alive() and imported == []  # 2 jobs left for 2 workers
-    progress.job_ended(tmp_path, "b", "done", 1, 1.0)
-    thread.join(timeout=10)
-    assert not thread.is_alive() and imported == ["json", "csv"]
-
-
-@pytest.mark.parametrize("lines", ['{"started": 0}\n', '{"jobs": 3, "started": 0}\n{"job": "a'])
-def test_an_unreadable_progress_file_imports_nothing(tmp_path, monkeypatch, lines):
-    imported = []
-    monkeypatch.setattr(callbacks.importlib, "import_module", imported.append)
-    (tmp_path / progress.FILE).write_text(lines)  # no job count; a line half written
-    callbacks.import_when_idle(tmp_path, 2)
-    assert imported == []

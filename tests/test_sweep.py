@@ -165,11 +165,12 @@ def test_a_failing_job_is_listed_the_others_aggregated_and_the_exit_status_is_1(
 def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_path):
     launchers = {
         "basic": ["hydra/launcher=basic"],
-        "joblib1": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=1"],
+        "forked1": ["hydra.launcher.n_jobs=1"],  # the default launcher, in the main process
+        "forked2": ["hydra.launcher.n_jobs=2"],
         "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
         "submitit": ["hydra/launcher=submitit_local"],
         "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
-        "chunks_joblib2": ["chunk=1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
+        "chunks_forked2": ["chunk=1", "hydra.launcher.n_jobs=2"],
     }
     outputs, figures = {}, {}
     for name, launcher in launchers.items():
@@ -181,7 +182,7 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         figures[name] = {path.name: path.read_bytes() for path in drawn}
     assert len(set(outputs.values())) == 1
     assert len(figures["basic"]) == 10  # 5 figures, PNG and PDF
-    assert all(drawn == figures["basic"] for drawn in figures.values())  # joblib2: by workers
+    assert all(drawn == figures["basic"] for drawn in figures.values())  # forked2: by workers
     assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
 
 

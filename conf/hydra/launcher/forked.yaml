@@ -1,0 +1,5 @@
+# The sweep's jobs on forked worker processes of this machine (hydra_plugins/sur_launcher).
+_target_: hydra_plugins.sur_launcher.forked_launcher.ForkedLauncher
+n_jobs: -1                       # workers: a whole number >= 1, or -1 for one per core
+when_idle: experiments.callbacks.import_aggregate   # run in the main process once a core is
+                                                    # free (fewer jobs left than workers); or null

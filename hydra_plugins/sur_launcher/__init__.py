@@ -1,0 +1,1 @@
+"""SUR Sandbox's Hydra launcher (``hydra/launcher=forked``), found by Hydra's plugin scan."""
