@@ -147,7 +147,7 @@ def figures(
         from experiments.figures import make_figures
 
         make_figures(folder, episodes, summary, scenes, workers)
-    except Exception as error:  # a figure must never cost the tables
+    except (Exception, pool.WorkerDied) as error:  # a figure must never cost the tables
         log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
 
 

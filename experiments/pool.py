@@ -1,25 +1,31 @@
 """Forked worker processes: how a sweep runs its jobs, and draws its figures, on every core.
 
 A process forked from the sweep's main process starts with everything the main process holds:
-the modules it imported, the kernels it loaded and the data it gathered. The sweep's launcher
-(``hydra/launcher=forked``, ``hydra_plugins/sur_launcher``) forks its workers once the checks
-have run, so that no worker imports, compiles or is sent anything but the index of its next
-job; the aggregate draws the figures the same way, each worker finding the episodes in its
-memory. A spawned worker (loky's, the joblib launcher's) starts a new interpreter instead and
-spends 1.6 s of CPU on imports and kernels before its first job.
+the modules it imported, the kernels the checks loaded and the data it gathered. The sweep's
+launcher (``hydra/launcher=forked``, ``hydra_plugins/sur_launcher``) forks its workers once the
+checks have run, so that no worker imports the project again or is sent anything but the index
+of its next job; the aggregate draws the figures the same way, each worker finding the episodes
+in its memory. A spawned worker (loky's, the joblib launcher's) starts a new interpreter instead
+and spends 1.6 s of CPU on imports and kernels before its first job.
 
-Only Linux forks here: on macOS a forked process may crash in the system's libraries, and
-Windows cannot fork. Elsewhere ``fork_map`` runs everything in the calling process, in order.
+``fork_map`` is a small pool of its own, not ``concurrent.futures``': no thread runs in the
+main process (a fork copies no thread, and a lock one held would stay locked in the child), a
+worker that dies is named, and one interrupted sweep ends every worker at once, through pipes
+it owns. Only Linux forks here: on macOS a forked process may crash in the system's libraries,
+and Windows cannot fork. Elsewhere ``fork_map`` runs everything in the calling process, in order.
 """
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import multiprocessing
+import os
 import signal
 import sys
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
 from typing import Any, TypeVar
 
 from omegaconf import DictConfig, OmegaConf
@@ -35,8 +41,18 @@ FORKS = sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_s
 PARALLEL_LAUNCHERS = ("forked", "joblib")
 """Launchers whose ``n_jobs`` workers run on this machine."""
 
-_work: tuple[Callable[[Any], Any], Sequence[Any]] | None = None
-"""In a worker of ``fork_map``: the function and the items it maps."""
+PR_SET_PDEATHSIG = 1
+"""prctl(2) option: the signal the kernel sends a process when the thread that forked it ends."""
+
+END_GRACE_S = 5.0
+"""How long an ended worker may take to exit before it is killed (s)."""
+
+
+class WorkerDied(BaseException):
+    """A forked worker ended without sending back its item's result: killed (out of memory),
+    or crashed in compiled code. A ``BaseException``, as ``KeyboardInterrupt`` is, so that it
+    passes Hydra's report of a job's errors and reaches the sweep's entry point, which says in
+    one line what happened and how to resume."""
 
 
 def cores(n_jobs: int) -> int:
@@ -48,10 +64,10 @@ def cores(n_jobs: int) -> int:
 
 
 def workers(master: DictConfig) -> int:
-    """How many processes of this machine the sweep whose master config is ``master`` runs its
-    jobs in: the forked or joblib launcher's ``n_jobs``; 1 for another launcher (basic,
-    submitit, ray) or a value ``cli.preflight`` refuses."""
-    if OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher") not in PARALLEL_LAUNCHERS:
+    """How many forked workers the sweep whose master config is ``master`` runs its jobs in:
+    the forked launcher's ``n_jobs``; 1 for another launcher, or a value ``cli.preflight``
+    refuses."""
+    if OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher") != "forked":
         return 1
     n_jobs = OmegaConf.select(master, "hydra.launcher.n_jobs")
     if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
@@ -69,50 +85,138 @@ def fork_map(
     this one, each taking the next item when it ends one (so items listed first start first).
 
     ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
-    results. ``idle`` runs in this process once fewer items are left than ``workers``, on the
-    core a worker leaves free. Workers ignore Ctrl-C; this process, interrupted or failing,
-    ends them before it raises. With one worker, one item, or no fork (``FORKS``), everything
-    runs here, in order, and ``idle`` is not called."""
+    results and the items' indices. An exception of ``function`` is raised here, the first one
+    met; a worker that dies raises ``WorkerDied``. ``idle`` runs in this process once fewer
+    items are left than ``workers``, on the core a worker leaves free (a warning if it fails).
+    Workers ignore Ctrl-C, and die with this process; interrupted or failing, it ends them
+    before it raises. With one worker, one item, or no fork (``FORKS``), everything runs here,
+    in order, and ``idle`` is not called."""
     if workers <= 1 or len(items) <= 1 or not FORKS:
         return [function(item) for item in items]
-    sys.stdout.flush()  # or each worker would write what is buffered once more
-    sys.stderr.flush()
-    others = set(multiprocessing.active_children())
-    executor = ProcessPoolExecutor(
-        min(workers, len(items)),
-        mp_context=multiprocessing.get_context("fork"),
-        initializer=_adopt,
-        initargs=(function, items),
-    )
-    futures = [executor.submit(_call, index) for index in range(len(items))]  # forks them all
-    forked = [p for p in multiprocessing.active_children() if p not in others]
+    results: list[Any] = [None] * len(items)
+    queue = list(reversed(range(len(items))))  # the next item last
+    busy: dict[Connection, BaseProcess] = {}
+    forked: list[BaseProcess] = []
     try:
-        pending = set(futures)
-        while idle is not None and len(pending) >= workers:
-            _, pending = wait(pending, return_when=FIRST_COMPLETED)
-        if idle is not None:
-            idle()
-        results = [future.result() for future in futures]
+        _fork(function, items, min(workers, len(items)), busy, forked)
+        for conn in busy:
+            _send(conn, queue.pop(), busy)
+        while busy:
+            if idle is not None and len(queue) + len(busy) < workers:
+                _run_idle(idle)
+                idle = None
+            for conn in wait(list(busy)):
+                index, failed, value = _receive(conn, busy)
+                if failed:
+                    raise value
+                results[index] = value
+                if queue:
+                    _send(conn, queue.pop(), busy)
+                else:
+                    _send(conn, None, busy)
+                    del busy[conn]
     except BaseException:
-        executor.shutdown(wait=False, cancel_futures=True)
-        for process in forked:
-            process.terminate()
-        for process in forked:
-            process.join()
+        _end(forked)
         raise
-    executor.shutdown()
+    for process in forked:
+        process.join()
     return results
 
 
-def _adopt(function: Callable[[Any], Any], items: Sequence[Any]) -> None:
-    """In a new worker: keep the work it was forked with, and leave Ctrl-C to the main process."""
-    global _work
+def _fork(
+    function: Callable[[Any], Any],
+    items: Sequence[Any],
+    count: int,
+    busy: dict[Connection, BaseProcess],
+    forked: list[BaseProcess],
+) -> None:
+    """Fork ``count`` workers, each with its end of a pipe, into ``busy`` and ``forked``.
+    Ctrl-C is held back meanwhile, so that no worker is forked before it ignores it."""
+    context = multiprocessing.get_context("fork")
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        for _ in range(count):
+            conn, child_end = context.Pipe()
+            inherited = list(busy)  # the pipes of earlier workers, which this one closes
+            args = (function, items, child_end, inherited, os.getpid())
+            process = context.Process(target=_serve, args=args, name="sur-worker")
+            process.start()
+            forked.append(process)
+            child_end.close()  # so that the worker's death closes its pipe
+            busy[conn] = process
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
+
+
+def _serve(
+    function: Callable[[Any], Any],
+    items: Sequence[Any],
+    conn: Connection,
+    inherited: list[Connection],
+    parent: int,
+) -> None:
+    """A worker's life: item indices in, ``(index, failed, result or error)`` out, until None."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _work = function, items
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    if os.getppid() != parent:  # the sweep died before the line above
+        os._exit(1)
+    for other in inherited:
+        other.close()
+    while (index := conn.recv()) is not None:
+        try:
+            message = (index, False, function(items[index]))
+        except BaseException as error:  # SystemExit too: raised in the main process, as there
+            message = (index, True, error)
+        try:
+            conn.send(message)
+        except Exception as error:  # a result or an error that does not pickle
+            why = f"item {index}'s {'error' if message[1] else 'result'} cannot be sent back"
+            conn.send((index, True, RuntimeError(f"{why}: {type(error).__name__}: {error}")))
 
 
-def _call(index: int) -> Any:
-    """In a worker: the result of the function on item ``index``."""
-    assert _work is not None, "called outside a worker of fork_map"
-    function, items = _work
-    return function(items[index])
+def _send(conn: Connection, index: int | None, busy: dict[Connection, BaseProcess]) -> None:
+    """Give the worker of ``conn`` item ``index`` (None: stop)."""
+    try:
+        conn.send(index)
+    except OSError:
+        raise WorkerDied(_death(busy[conn])) from None
+
+
+def _receive(conn: Connection, busy: dict[Connection, BaseProcess]) -> tuple[int, bool, Any]:
+    """The message the worker of ``conn`` sent."""
+    try:
+        return conn.recv()
+    except (EOFError, OSError):
+        raise WorkerDied(_death(busy[conn])) from None
+
+
+def _death(process: BaseProcess) -> str:
+    """How worker ``process`` ended, in words."""
+    process.join(END_GRACE_S)
+    code = process.exitcode
+    if code is not None and code < 0:
+        name = signal.Signals(-code).name
+        how = f"killed by {name}" + (" (out of memory?)" if name == "SIGKILL" else "")
+    else:
+        how = f"exit status {code}"
+    return f"a worker process (pid {process.pid}) ended without its result: {how}"
+
+
+def _run_idle(idle: Callable[[], None]) -> None:
+    """Call ``idle``; a warning, not the end of the jobs, if it fails."""
+    try:
+        idle()
+    except Exception as error:
+        log.warning("the idle work failed, the jobs go on: %s: %s", type(error).__name__, error)
+
+
+def _end(forked: list[BaseProcess]) -> None:
+    """End every worker now, busy or not, and wait until each is gone."""
+    for process in forked:
+        process.terminate()
+    for process in forked:
+        process.join(END_GRACE_S)
+        if process.is_alive():
+            process.kill()
+            process.join()

@@ -5,9 +5,9 @@ Hydra's basic sweeper composes every job's config once more before it launches t
 the jobs to the launcher in grid order. ``cli.preflight`` has composed and checked every job
 already, so ``sweep.launch`` records them here (``remember``), and the sweeper of
 ``conf/hydra/sweeper/planned.yaml`` (``hydra_plugins.sur_sweeper``) uses the record: it does
-not compose those jobs again, and it starts the longest first. The joblib launcher gives a
-worker the next job when it ends one, so the short jobs, last, fill the time in which the
-other workers end theirs (longest processing time first, Graham 1969). Results do not depend
+not compose those jobs again, and it starts the longest first. The launcher (forked or joblib)
+gives a worker the next job when it ends one, so the short jobs, last, fill the time in which
+the other workers end theirs (longest processing time first, Graham 1969). Results do not depend
 on the order: the aggregate sorts the rows. A job not in the record (another entry point, a
 config the checks did not see) leaves its batch to the basic sweeper's own order and checks.
 """

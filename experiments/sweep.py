@@ -16,8 +16,9 @@ default processes forked from this one once the checks have run, one per core
 loaded; or ``hydra/launcher=joblib|basic|submitit_local|submitit_slurm|ray``. A worker on this
 machine exits within a second once the sweep's main process is gone. Results go to
 ``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
-Exit status: 0, 1 if a job failed (the tables hold the others), 2 for bad input, 130 after
-Ctrl-C (with the command that resumes the sweep).
+Exit status: 0, 1 if a job failed (the tables hold the others) or a worker was killed (no
+tables; with the command that resumes the sweep), 2 for bad input, 130 after Ctrl-C (with
+the command that resumes the sweep).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
-from experiments import callbacks, cli, job, progress, schedule
+from experiments import callbacks, cli, job, pool, progress, schedule
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -64,9 +65,9 @@ def run_one(cfg: DictConfig) -> None:
 
 
 def exit_with_sweep() -> None:
-    """In a worker process on the sweep's machine (joblib, submitit_local, a local Ray), end
-    the process within a second once the sweep's main process is gone (``kill -9``), instead
-    of running the queued jobs and idling. Jobs in the main process itself, or on another
+    """In a worker process on the sweep's machine (forked, joblib, submitit_local, a local
+    Ray), end the process within a second once the sweep's main process is gone (``kill -9``),
+    instead of running the queued jobs and idling. Jobs in the main process itself, or on another
     machine (SLURM, a Ray cluster), are left alone."""
     host, _, pid = os.environ.get(MAIN_PID, "").rpartition(":")
     if not pid.isdigit() or host != socket.gethostname() or int(pid) == os.getpid():
@@ -152,20 +153,25 @@ def launch(config_name: str, argv: list[str]) -> int:
     except KeyboardInterrupt:
         if plan is None:
             raise
-        print(interrupted(plan, argv), file=sys.stderr)
+        print(stopped("interrupted", plan, argv), file=sys.stderr)
         return cli.INTERRUPTED
+    except pool.WorkerDied as error:  # killed (out of memory?) or crashed: its job is lost
+        why = f"error: {error}"
+        print(why if plan is None else stopped(why, plan, argv), file=sys.stderr)
+        return cli.JOBS_FAILED
     if plan is None:
         return 0
     return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0
 
 
-def interrupted(plan: cli.Plan, argv: list[str]) -> str:
-    """The line Ctrl-C leaves: jobs finished, and the exact command that resumes the sweep."""
+def stopped(why: str, plan: cli.Plan, argv: list[str]) -> str:
+    """The line a stopped sweep leaves (Ctrl-C, a worker killed): ``why``, the jobs finished,
+    and the exact command that resumes the sweep."""
     done = len(callbacks.finished_jobs(plan.folder))
     main = sys.modules["__main__"]
     module = getattr(getattr(main, "__spec__", None), "name", None) or "experiments.sweep"
     return (
-        f"interrupted: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; "
+        f"{why}: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; "
         f"resume with: {cli.command(module, argv)}"
     )
 

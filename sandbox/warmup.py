@@ -5,8 +5,7 @@ writes it beside its module (``__pycache__``), later processes load it in millis
 a warm-up, a fresh clone's first sweep compiles everything in each of its parallel workers at
 once. ``make install`` runs ``python -m sandbox.warmup``: short episodes of the world with 1 and
 3 robots and every controller on observations of the env's layout, which reach every kernel of
-a sweep with a sweep's argument types. A sweep's workers
-run the same episodes while its main process checks the jobs (``experiments.pool``).
+a sweep with a sweep's argument types.
 """
 
 from __future__ import annotations

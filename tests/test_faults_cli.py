@@ -211,6 +211,15 @@ def wait_for(predicate, timeout: float) -> bool:
     return False
 
 
+def group_alive(group: int) -> bool:
+    """Whether a process of process group ``group`` still runs."""
+    try:
+        os.killpg(group, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
 def default_sigint() -> None:
     """In the sweep's child process: Ctrl-C's default action, even when the tests were started
     in the background of a shell (which starts them with SIGINT ignored, and Python then sets no
@@ -237,11 +246,13 @@ def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_p
         stderr=subprocess.PIPE,
         text=True,
         preexec_fn=default_sigint,
+        start_new_session=True,  # its own process group: the sweep and its workers
     )
     try:
         assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/job.json")), 120)
-        process.send_signal(signal.SIGINT)
+        os.killpg(process.pid, signal.SIGINT)  # to the whole group, as a terminal's Ctrl-C
         _, err = process.communicate(timeout=60)
+        assert wait_for(lambda: not group_alive(process.pid), 10.0)  # no worker left behind
     finally:
         process.kill()
     assert process.returncode == 130, err
@@ -267,22 +278,14 @@ def test_no_worker_outlives_a_killed_sweep_by_more_than_10_s(tmp_path):
         start_new_session=True,  # its own process group: the sweep and its workers
     )
     group = process.pid
-
-    def group_alive() -> bool:
-        try:
-            os.killpg(group, 0)
-        except ProcessLookupError:
-            return False
-        return True
-
     try:
         # Workers are running jobs once a job has logged into its folder.
         assert wait_for(lambda: list(tmp_path.glob("results/sweep/*/*/sweep.log")), 120)
         process.kill()  # kill -9 of the main process only
         process.wait()
-        assert wait_for(lambda: not group_alive(), 10.0)
+        assert wait_for(lambda: not group_alive(group), 10.0)
     finally:
-        if group_alive():
+        if group_alive(group):
             os.killpg(group, signal.SIGKILL)
 
 

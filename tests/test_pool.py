@@ -5,14 +5,21 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import subprocess
+import sys
+import textwrap
 import threading
 import time
 
 import pytest
 from hydra.utils import get_method
+from hydra_plugins.hydra_joblib_launcher.joblib_launcher import JoblibLauncher
 from joblib import cpu_count
+from omegaconf import OmegaConf
 
 from experiments import callbacks, cli, pool
+from experiments.sweep import alive
+from hydra_plugins.sur_launcher.forked_launcher import ForkedLauncher
 
 forks = pytest.mark.skipif(not pool.FORKS, reason="fork_map forks on Linux only")
 
@@ -37,7 +44,7 @@ def test_results_come_in_item_order_from_other_processes():
 
 @forks
 def test_a_worker_takes_the_next_item_when_it_ends_one():
-    pids = pool.fork_map(pid_after, [1.5, 0.1, 0.1, 0.1], workers=2)
+    pids = pool.fork_map(pid_after, [3.0, 0.1, 0.1, 0.1], workers=2)
     assert pids[0] not in pids[1:] and len(set(pids[1:])) == 1  # the other worker ran all three
 
 
@@ -50,9 +57,14 @@ def test_the_function_and_items_are_not_pickled():
 
 @forks
 def test_workers_leave_ctrl_c_to_the_main_process():
-    handlers = pool.fork_map(lambda _: signal.getsignal(signal.SIGINT), [0, 1], workers=2)
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)  # as a terminal's Python
+    try:
+        handlers = pool.fork_map(lambda _: signal.getsignal(signal.SIGINT), [0, 1], workers=2)
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, before)
     assert handlers == [signal.SIG_IGN, signal.SIG_IGN]
-    assert signal.getsignal(signal.SIGINT) is not signal.SIG_IGN
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])  # not held back
 
 
 @forks
@@ -67,8 +79,17 @@ def test_idle_runs_once_when_fewer_items_are_left_than_workers(tmp_path):
     )
     assert len(ended_at_idle) == 1 and ended_at_idle[0] >= 2  # 1 left for 2 workers
     ended_at_idle.clear()
-    pool.fork_map(work, [0.3, 0.3], 3, idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))))
+    pool.fork_map(work, [3.0, 3.0], 3, idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))))
     assert ended_at_idle == [3]  # a core free from the start: before any of these two ended
+
+
+@forks
+def test_a_failing_idle_is_a_warning_and_the_items_go_on(caplog):
+    def broken() -> None:
+        raise ImportError("no such module")
+
+    assert pool.fork_map(abs, [-1, -2, -3], 2, idle=broken) == [1, 2, 3]
+    assert "the idle work failed, the jobs go on: ImportError: no such module" in caplog.text
 
 
 @forks
@@ -82,6 +103,58 @@ def test_an_error_in_a_worker_is_raised_here_and_ends_the_others():
     with pytest.raises(ValueError, match="bad item 1"):
         pool.fork_map(work, [0, 1, 2, 3], workers=2)
     assert not multiprocessing.active_children()
+
+
+@forks
+def test_a_killed_worker_is_named_and_ends_the_others():
+    def work(n: int) -> int:
+        if n == 1:
+            os.kill(os.getpid(), signal.SIGKILL)
+        time.sleep(0.5)
+        return n
+
+    with pytest.raises(pool.WorkerDied, match=r"ended without its result: killed by SIGKILL"):
+        pool.fork_map(work, [0, 1, 2, 3], workers=2)
+    assert not multiprocessing.active_children()
+
+
+@forks
+def test_what_does_not_pickle_comes_back_as_an_error_and_system_exit_as_itself():
+    with pytest.raises(RuntimeError, match="item 1's result cannot be sent back"):
+        pool.fork_map(lambda n: threading.Lock() if n == 1 else n, [0, 1], workers=2)
+    with pytest.raises(SystemExit) as exited:
+        pool.fork_map(lambda n: n if n == 0 else sys.exit(n), [0, 3], workers=2)
+    assert exited.value.code == 3
+
+
+@forks
+def test_workers_die_with_the_main_process(tmp_path):
+    script = textwrap.dedent(
+        f"""
+        import os, time
+        from pathlib import Path
+        from experiments import pool
+        def work(n):
+            (Path({str(tmp_path)!r}) / str(os.getpid())).touch()
+            time.sleep(120)
+        pool.fork_map(work, [0, 1, 2], 2)
+        """
+    )
+    main = subprocess.Popen([sys.executable, "-c", script])
+    try:
+        deadline = time.monotonic() + 60
+        while len(os.listdir(tmp_path)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        pids = [int(name) for name in os.listdir(tmp_path)]
+        assert len(pids) == 2
+        main.kill()  # kill -9: no clean-up of its own runs
+        main.wait()
+        deadline = time.monotonic() + 10
+        while any(alive(pid) for pid in pids) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not any(alive(pid) for pid in pids)
+    finally:
+        main.kill()
 
 
 @forks
@@ -108,7 +181,7 @@ def test_one_worker_or_no_fork_runs_everything_here_in_order(monkeypatch):
     [
         ([], cpu_count()),  # the default: forked, one per core
         (["hydra.launcher.n_jobs=2"], 2),
-        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=3"], 3),
+        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=3"], 1),  # its own, spawned
         (["hydra/launcher=basic"], 1),
         (["hydra/launcher=submitit_local"], 1),
     ],
@@ -121,3 +194,21 @@ def test_the_forked_launcher_imports_the_aggregates_modules_when_a_core_is_free(
     launcher = master().hydra.launcher
     assert launcher.n_jobs == -1
     assert get_method(launcher.when_idle) is callbacks.import_aggregate
+
+
+def test_where_nothing_forks_the_launcher_hands_the_jobs_to_joblib(monkeypatch):
+    handed = []
+
+    def launch(self, job_overrides, initial_job_idx):
+        handed.append((self.joblib, self.config, job_overrides, initial_job_idx))
+        return ["returns"]
+
+    monkeypatch.setattr(pool, "FORKS", False)
+    # the module's class now: Hydra's plugin scan may have run the module anew since the import
+    current = sys.modules[JoblibLauncher.__module__].JoblibLauncher
+    monkeypatch.setattr(current, "launch", launch)
+    config = OmegaConf.create({"hydra": {}})
+    launcher = ForkedLauncher(n_jobs=2)
+    launcher.setup(hydra_context=object(), task_function=print, config=config)
+    assert launcher.launch([["a=1"], ["a=2"]], 4) == ["returns"]
+    assert handed == [({"n_jobs": 2}, config, [["a=1"], ["a=2"]], 4)]

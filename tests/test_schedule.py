@@ -1,5 +1,4 @@
-"""The order a sweep's jobs start in, the checks Hydra's sweeper skips, and the aggregate's
-imports on a freed core."""
+"""The order a sweep's jobs start in, and the checks Hydra's sweeper skips."""
 
 from __future__ import annotations
 

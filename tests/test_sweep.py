@@ -41,6 +41,24 @@ class Boom:
         return [0.0, 0.0]
 '''
 
+KILLER = '''
+import os
+import signal
+
+
+class Killer:
+    """A controller whose episode kills its process, as the out-of-memory killer would."""
+
+    def __init__(self, **kwargs):
+        pass
+
+    def reset(self, seed=None):
+        os.kill(os.getpid(), signal.SIGKILL)
+
+    def act(self, observation):
+        return [0.0, 0.0]
+'''
+
 
 def metric_columns() -> list[str]:
     """The metric columns of an episode row, in order, then the pass side."""
@@ -159,6 +177,18 @@ def test_a_failing_job_is_listed_the_others_aggregated_and_the_exit_status_is_1(
     assert len(pd.read_csv(folder / "episodes.csv")) == 2  # the other job's rows
     (broken,) = failed
     assert "Traceback" in json.loads((folder / broken / "failed.json").read_text())["traceback"]
+
+
+def test_a_killed_worker_stops_the_sweep_with_one_line_and_the_resume_command(tmp_path):
+    (tmp_path / "killer.py").write_text(KILLER)
+    targets = "agent._target_=agents.basic.BasicController,killer.Killer"
+    args = ["seeds=2", "env.max_time_s=20", "agent=basic", targets, "hydra.launcher.n_jobs=2"]
+    done = sweep(tmp_path, *args, PYTHONPATH=str(tmp_path))
+    assert done.returncode == 1, done.stderr
+    assert "Traceback" not in done.stderr
+    line = done.stderr.strip().splitlines()[-1]
+    assert line.startswith("error: a worker process (pid ") and "killed by SIGKILL" in line
+    assert " of 2 jobs finished in " in line and "resume with: python -m experiments.sweep" in line
 
 
 @pytest.mark.slow

@@ -5,8 +5,8 @@ composed with its overrides, then ``run_job``), in one of ``n_jobs`` processes f
 sweep's checks have run (``experiments.pool.fork_map``): a worker starts with every module,
 kernel and config the main process holds, and takes the next job, in the sweeper's order, when
 it ends one. Once fewer jobs are left than workers, the main process calls ``when_idle`` on the
-core left free. Where the platform does not fork (not Linux), the jobs run one after another in
-the main process.
+core left free. Where the platform does not fork (not Linux), Hydra's joblib launcher runs them,
+with the same ``n_jobs``.
 
 Hydra's plugin scan imports this module in every Hydra process of the environment, so the
 project's own modules are imported only when the launcher runs.
@@ -46,19 +46,35 @@ class ForkedLauncher(Launcher):
     ) -> Sequence[JobReturn]:
         from experiments import pool
 
+        workers = min(pool.cores(self.n_jobs), len(job_overrides))
+        if workers > 1 and not pool.FORKS:
+            return self._joblib(job_overrides, initial_job_idx)
         setup_globals()
         assert self.config is not None, "setup() comes first"
         configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
         Path(str(self.config.hydra.sweep.dir)).mkdir(parents=True, exist_ok=True)
-        workers = min(pool.cores(self.n_jobs), len(job_overrides))
-        if workers > 1 and not pool.FORKS:
-            log.warning("no fork on this platform: the jobs run one at a time (or: joblib)")
-        log.info(f"Launching {len(job_overrides)} jobs on {workers} forked worker(s)")
+        where = f"{workers} forked workers" if workers > 1 else "the main process"
+        log.info(f"Launching {len(job_overrides)} jobs in {where}")
         jobs = list(enumerate(map(list, job_overrides), start=initial_job_idx))
         for idx, overrides in jobs:
             log.info(f"\t#{idx} : {' '.join(filter_overrides(overrides))}")
         idle = get_method(self.when_idle) if self.when_idle else None
-        return pool.fork_map(self._run, jobs, pool.cores(self.n_jobs), idle)
+        try:
+            return pool.fork_map(self._run, jobs, pool.cores(self.n_jobs), idle)
+        finally:  # jobs run here log to their own files: back to the main process's logging
+            configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
+
+    def _joblib(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int):
+        """The batch on Hydra's joblib launcher with the same ``n_jobs``: where nothing forks."""
+        from hydra_plugins.hydra_joblib_launcher.joblib_launcher import JoblibLauncher
+
+        assert self.hydra_context is not None and self.task_function is not None
+        log.info("no fork on this platform: the jobs go to the joblib launcher")
+        joblib = JoblibLauncher(n_jobs=self.n_jobs)
+        joblib.setup(
+            hydra_context=self.hydra_context, task_function=self.task_function, config=self.config
+        )
+        return joblib.launch(job_overrides, initial_job_idx)
 
     def _run(self, job: tuple[int, list[str]]) -> JobReturn:
         """Job number ``idx`` with its ``overrides``, as Hydra's basic launcher runs it."""
