@@ -23,7 +23,8 @@ import multiprocessing
 import os
 import signal
 import sys
-from collections.abc import Callable, Sequence
+import time
+from collections.abc import Callable, Mapping, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any, TypeVar
@@ -34,6 +35,10 @@ log = logging.getLogger(__name__)
 
 T = TypeVar("T")
 R = TypeVar("R")
+
+Pick = Callable[[Sequence[int], Mapping[int, float], Mapping[int, float]], int]
+"""Which waiting item starts next, given the waiting items' indices, how long each ended item
+took and how long each running one has run (s)."""
 
 FORKS = sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
 """Whether ``fork_map`` forks on this platform (see the module's doc)."""
@@ -80,9 +85,11 @@ def fork_map(
     items: Sequence[T],
     workers: int,
     idle: Callable[[], None] | None = None,
+    pick: Pick | None = None,
 ) -> list[R]:
     """``[function(item) for item in items]``, run by up to ``workers`` processes forked from
-    this one, each taking the next item when it ends one (so items listed first start first).
+    this one, each taking the next item when it ends one: the first waiting one, or the one
+    ``pick`` chooses from what the items that ended took.
 
     ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
     results and the items' indices. An exception of ``function`` is raised here, the first one
@@ -94,27 +101,40 @@ def fork_map(
     if workers <= 1 or len(items) <= 1 or not FORKS:
         return [function(item) for item in items]
     results: list[Any] = [None] * len(items)
-    queue = list(reversed(range(len(items))))  # the next item last
+    waiting = list(range(len(items)))
+    started: dict[int, float] = {}
+    took: dict[int, float] = {}
     busy: dict[Connection, BaseProcess] = {}
     forked: list[BaseProcess] = []
+
+    def start(conn: Connection) -> None:
+        """Give the worker of ``conn`` its next item, or tell it to stop."""
+        if not waiting:
+            _send(conn, None, busy)
+            del busy[conn]
+            return
+        now = time.monotonic()
+        running = {i: now - t for i, t in started.items() if i not in took}
+        index = waiting[0] if pick is None else pick(tuple(waiting), dict(took), running)
+        waiting.remove(index)
+        started[index] = now
+        _send(conn, index, busy)
+
     try:
         _fork(function, items, min(workers, len(items)), busy, forked)
-        for conn in busy:
-            _send(conn, queue.pop(), busy)
+        for conn in list(busy):
+            start(conn)
         while busy:
-            if idle is not None and len(queue) + len(busy) < workers:
+            if idle is not None and len(waiting) + len(busy) < workers:
                 _run_idle(idle)
                 idle = None
             for conn in wait(list(busy)):
                 index, failed, value = _receive(conn, busy)
+                took[index] = time.monotonic() - started[index]
                 if failed:
                     raise value
                 results[index] = value
-                if queue:
-                    _send(conn, queue.pop(), busy)
-                else:
-                    _send(conn, None, busy)
-                    del busy[conn]
+                start(conn)
     except BaseException:
         _end(forked)
         raise

@@ -7,23 +7,27 @@ already, so ``sweep.launch`` records them here (``remember``), and the sweeper o
 ``conf/hydra/sweeper/planned.yaml`` (``hydra_plugins.sur_sweeper``) uses the record: it does
 not compose those jobs again, and it starts the longest first. The launcher (forked or joblib)
 gives a worker the next job when it ends one, so the short jobs, last, fill the time in which
-the other workers end theirs (longest processing time first, Graham 1969). Results do not depend
-on the order: the aggregate sorts the rows. A job not in the record (another entry point, a
+the other workers end theirs (longest processing time first, Graham 1969). The cost knows
+nothing of the agent; the forked launcher's ``next_job`` (``pacer``) corrects it as the sweep
+runs, with each agent's pace in the jobs that ended. Results do not depend on the order: the
+aggregate sorts the rows. A job not in the record (another entry point, a
 config the checks did not see) leaves its batch to the basic sweeper's own order and checks.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from omegaconf import DictConfig
 
 from experiments import job
+from experiments.pool import Pick
 from sandbox.scenarios import mover_entries
 
-_planned: dict[tuple[str, ...], float] = {}
-"""Task overrides of each job the checks composed -> its expected cost (``expected_cost``)."""
+_planned: dict[tuple[str, ...], tuple[float, str]] = {}
+"""Task overrides of each job the checks composed -> its expected cost (``expected_cost``) and
+its agent's label."""
 
 
 def expected_cost(cfg: DictConfig) -> float:
@@ -61,7 +65,9 @@ def remember(jobs: Sequence[tuple[Sequence[str], DictConfig]]) -> None:
     """Record the sweep's checked jobs (``cli.Plan.jobs``) and their expected costs, replacing
     any earlier record of this process."""
     _planned.clear()
-    _planned.update({task_overrides(o): expected_cost(cfg) for o, cfg in jobs})
+    _planned.update(
+        {task_overrides(o): (expected_cost(cfg), job.agent_label(cfg, o)) for o, cfg in jobs}
+    )
 
 
 def checked(batch: Sequence[Sequence[str]]) -> bool:
@@ -74,4 +80,29 @@ def ordered(batch: Sequence[Sequence[str]]) -> list[Sequence[str]]:
     recorded; else as it is."""
     if not checked(batch):
         return list(batch)
-    return sorted(batch, key=lambda overrides: -_planned[tuple(overrides)])
+    return sorted(batch, key=lambda overrides: -_planned[tuple(overrides)][0])
+
+
+def pacer(batch: Sequence[Sequence[str]]) -> Pick | None:
+    """For a recorded ``batch``, as the launcher runs it: the ``pick`` of ``pool.fork_map``
+    that starts the waiting job expected to take longest, its expected cost times its agent's
+    pace. An agent's pace is the seconds per unit of cost its jobs of the batch took; for an
+    agent none of whose jobs has ended yet, that of all the jobs that ended (1 before any has);
+    and at least what its running jobs have already run. So an agent found slow has its jobs
+    start sooner, which the cost alone cannot know; ties keep the batch's order. None for a
+    batch with a job not recorded."""
+    if not checked(batch):
+        return None
+    costs = [_planned[tuple(overrides)][0] for overrides in batch]
+    agents = [_planned[tuple(overrides)][1] for overrides in batch]
+
+    def pace(agent: str, took: Mapping[int, float], running: Mapping[int, float]) -> float:
+        own = [i for i in took if agents[i] == agent] or list(took)
+        ended = sum(took[i] for i in own) / sum(costs[i] for i in own) if own else 1.0
+        passed = [running[i] / costs[i] for i in running if agents[i] == agent]
+        return max([ended, *passed])
+
+    def pick(waiting: Sequence[int], took: Mapping[int, float], running: Mapping[int, float]):
+        return max(waiting, key=lambda i: (costs[i] * pace(agents[i], took, running), -i))
+
+    return pick

@@ -49,6 +49,23 @@ def test_a_worker_takes_the_next_item_when_it_ends_one():
 
 
 @forks
+def test_pick_chooses_each_next_item_given_the_times_so_far():
+    calls = []
+
+    def pick(waiting, took, running):
+        calls.append((tuple(waiting), dict(took), dict(running)))
+        return waiting[-1]
+
+    pool.fork_map(time.sleep, [0.0, 0.0, 0.0, 0.3], workers=2, pick=pick)
+    assert [waiting[-1] for waiting, _, _ in calls] == [3, 2, 1, 0]
+    assert calls[0][1:] == ({}, {}) and set(calls[1][2]) == {3}  # 3 runs when 2 is picked
+    _, took, running = calls[-1]
+    assert set(took) | set(running) == {1, 2, 3} and took  # one ended before the last pick
+    assert all(seconds >= 0 for seconds in [*took.values(), *running.values()])
+    assert took.get(3, 0.3) >= 0.3  # a sleep of 0.3 s took at least that
+
+
+@forks
 def test_the_function_and_items_are_not_pickled():
     lock = threading.Lock()  # cannot be pickled; a fork copies it
     results = pool.fork_map(lambda item: (lock.locked(), item[1]), [(lock, 1), (lock, 2)], 2)

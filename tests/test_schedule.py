@@ -50,6 +50,38 @@ def test_the_longest_recorded_jobs_start_first_and_ties_keep_their_order():
     assert [o[0] for o in schedule.ordered(batch)] == ["agent=fuzzy", "agent=basic"] * 2
 
 
+def pacer_of(*conditions: str):
+    """The pacer of a recorded batch: fuzzy, basic and apf jobs per condition, in that order."""
+    jobs = [job(f"agent={a}", c) for c in conditions for a in ("fuzzy", "basic", "apf")]
+    schedule.remember(jobs)
+    return schedule.pacer([overrides for overrides, _ in jobs])
+
+
+def test_before_any_job_ends_the_pacer_starts_the_costliest_and_ties_keep_their_order():
+    pick = pacer_of("obstacles=30", "obstacles=20")
+    assert pick((3, 4, 5), {}, {}) == 3  # three 20-obstacle jobs: the first
+    assert pick((1, 2, 3, 4, 5), {}, {0: 1.0}) == 1  # a 30-obstacle one before them
+
+
+def test_an_agent_found_slow_has_its_jobs_start_sooner():
+    pick = pacer_of("obstacles=30", "obstacles=20")
+    took = {0: 2.0, 1: 10.0}  # fuzzy and basic at 30 obstacles; apf not yet
+    assert pick((3, 4, 5), took, {}) == 4  # basic, 5 times slower than fuzzy
+    assert pick((3, 5), took, {}) == 5  # apf at the pace of both: 3 times fuzzy's
+    assert pick((3, 5), {0: 2.0, 2: 1.0}, {}) == 3  # apf found faster than fuzzy
+
+
+def test_a_running_job_that_has_run_long_makes_its_agent_slow():
+    pick = pacer_of("obstacles=30", "obstacles=20")
+    assert pick((3, 4), {0: 2.0}, {1: 1.0}) == 3  # basic has run half fuzzy's time: a tie
+    assert pick((3, 4), {0: 2.0}, {1: 8.0}) == 4  # basic past 4 times fuzzy's pace
+
+
+def test_a_batch_with_a_job_the_checks_did_not_see_has_no_pacer():
+    schedule.remember([job("obstacles=20")])
+    assert schedule.pacer([["obstacles=20"], ["obstacles=30"]]) is None
+
+
 def test_a_batch_with_a_job_the_checks_did_not_see_keeps_the_grid_order():
     schedule.remember([job("obstacles=20")])
     batch = [["obstacles=20"], ["obstacles=30"]]

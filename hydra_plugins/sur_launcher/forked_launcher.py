@@ -3,10 +3,10 @@
 With ``hydra/launcher=forked`` each job runs as Hydra's basic launcher runs it (its config
 composed with its overrides, then ``run_job``), in one of ``n_jobs`` processes forked once the
 sweep's checks have run (``experiments.pool.fork_map``): a worker starts with every module,
-kernel and config the main process holds, and takes the next job, in the sweeper's order, when
-it ends one. Once fewer jobs are left than workers, the main process calls ``when_idle`` on the
-core left free. Where the platform does not fork (not Linux), Hydra's joblib launcher runs them,
-with the same ``n_jobs``.
+kernel and config the main process holds, and takes a job when it ends one: the first waiting,
+or the one ``next_job`` (given the batch) picks. Once fewer jobs are left than workers, the
+main process calls ``when_idle`` on the core left free. Where the platform does not fork (not
+Linux), Hydra's joblib launcher runs the jobs, with the same ``n_jobs``.
 
 Hydra's plugin scan imports this module in every Hydra process of the environment, so the
 project's own modules are imported only when the launcher runs.
@@ -30,8 +30,10 @@ log = logging.getLogger(__name__)
 class ForkedLauncher(Launcher):
     """Runs a batch of jobs on ``n_jobs`` forked workers (-1: one per core)."""
 
-    def __init__(self, n_jobs: int = -1, when_idle: str | None = None) -> None:
-        self.n_jobs, self.when_idle = n_jobs, when_idle
+    def __init__(
+        self, n_jobs: int = -1, when_idle: str | None = None, next_job: str | None = None
+    ) -> None:
+        self.n_jobs, self.when_idle, self.next_job = n_jobs, when_idle, next_job
         self.config: DictConfig | None = None
         self.hydra_context: HydraContext | None = None
         self.task_function: TaskFunction | None = None
@@ -59,8 +61,9 @@ class ForkedLauncher(Launcher):
         for idx, overrides in jobs:
             log.info(f"\t#{idx} : {' '.join(filter_overrides(overrides))}")
         idle = get_method(self.when_idle) if self.when_idle else None
+        pick = get_method(self.next_job)(job_overrides) if self.next_job else None
         try:
-            return pool.fork_map(self._run, jobs, pool.cores(self.n_jobs), idle)
+            return pool.fork_map(self._run, jobs, pool.cores(self.n_jobs), idle, pick)
         finally:  # jobs run here log to their own files: back to the main process's logging
             configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
 

@@ -3,3 +3,5 @@ _target_: hydra_plugins.sur_launcher.forked_launcher.ForkedLauncher
 n_jobs: -1                       # workers: a whole number >= 1, or -1 for one per core
 when_idle: experiments.callbacks.import_aggregate   # run in the main process once a core is
                                                     # free (fewer jobs left than workers); or null
+next_job: experiments.schedule.pacer   # given the batch, picks each worker's next job from
+                                       # the agents' pace so far; or null: the batch's order
