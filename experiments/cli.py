@@ -326,11 +326,14 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 
 def _check_launcher(master: DictConfig) -> None:
     """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
-    per core."""
+    per core; and the forked one's hooks: null, or the dotted path of a function."""
     from experiments.pool import PARALLEL_LAUNCHERS
 
-    if master.hydra.runtime.choices.get("hydra/launcher") not in PARALLEL_LAUNCHERS:
+    launcher = master.hydra.runtime.choices.get("hydra/launcher")
+    if launcher not in PARALLEL_LAUNCHERS:
         return
+    for hook in ("when_idle", "next_job") if launcher == "forked" else ():
+        _check_function(f"hydra.launcher.{hook}", master.hydra.launcher.get(hook))
     n_jobs = master.hydra.launcher.get("n_jobs")
     try:
         good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0
@@ -340,6 +343,20 @@ def _check_launcher(master: DictConfig) -> None:
         raise ConfigError(
             f"hydra.launcher.n_jobs={n_jobs} must be a whole number >= 1, or -1 for one per core"
         )
+
+
+def _check_function(key: str, path: Any) -> None:
+    """``path`` is null, or the dotted path of a function ``hydra.utils.get_method`` finds."""
+    from hydra.utils import get_method
+
+    if path is None:
+        return
+    if not isinstance(path, str):
+        raise ConfigError(f"{key}={path} must be the dotted path of a function, or null")
+    try:
+        get_method(path)
+    except Exception as error:  # an import failure or no such name: the same to the user
+        raise ConfigError(f"{key}={path} is not a function: {first_line(error)}") from None
 
 
 def _check_writable(folder: Path) -> None:
