@@ -17,6 +17,7 @@ import contextlib
 import copy
 import dataclasses
 import gc
+import importlib
 import itertools
 import os
 import re
@@ -346,17 +347,18 @@ def _check_launcher(master: DictConfig) -> None:
 
 
 def _check_function(key: str, path: Any) -> None:
-    """``path`` is null, or the dotted path of a function ``hydra.utils.get_method`` finds."""
-    from hydra.utils import get_method
-
+    """``path`` is null, or ``module.function``: a callable of a module that imports."""
     if path is None:
         return
     if not isinstance(path, str):
         raise ConfigError(f"{key}={path} must be the dotted path of a function, or null")
+    module, _, name = path.rpartition(".")
     try:
-        get_method(path)
-    except Exception as error:  # an import failure or no such name: the same to the user
+        found = getattr(importlib.import_module(module), name) if module else None
+    except (ImportError, AttributeError) as error:
         raise ConfigError(f"{key}={path} is not a function: {first_line(error)}") from None
+    if not callable(found):
+        raise ConfigError(f"{key}={path} is not a function: give module.function, or null")
 
 
 def _check_writable(folder: Path) -> None:

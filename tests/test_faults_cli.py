@@ -57,7 +57,8 @@ def preflight_error(*argv: str, config: str = "sweep") -> str:
         (["robots=1000000", "scenario=multi"], ["robots=1000000"]),
         (["hydra.launcher.n_jobs=0"], ["hydra.launcher.n_jobs=0", "or -1"]),
         (["hydra.launcher.n_jobs=abc"], ["hydra.launcher.n_jobs=abc"]),
-        (["hydra.launcher.next_job=no.such.pacer"], ["next_job=no.such.pacer", "not a function"]),
+        (["hydra.launcher.next_job=no.such.pacer"], ["next_job=no.such.pacer", "No module named"]),
+        (["hydra.launcher.when_idle=os"], ["when_idle=os", "give module.function"]),
         (["hydra.launcher.when_idle=[1]"], ["when_idle=[1]", "dotted path of a function"]),
     ],
 )
