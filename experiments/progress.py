@@ -90,16 +90,11 @@ def job_ended(sweep_dir: Path, name: str, status: str, episodes: int, seconds: f
     own = f"{name} {status}: {episodes} episodes in {seconds:.1f} s"
     if episodes:
         own += f" ({episodes / seconds:.1f} ep/s)"
-    header, ended = _records(path)
+    records = [json.loads(text) for text in path.read_text().splitlines()]
+    header, ended = records[0], records[1:]
     if "jobs" not in header:
         return own
     return f"job {len(ended)}/{header['jobs']} {own}; {sweep_rate(header, ended)}"
-
-
-def _records(path: Path) -> tuple[dict, list[dict]]:
-    """The progress file's header and its lines of ended jobs."""
-    records = [json.loads(text) for text in path.read_text().splitlines()]
-    return records[0], records[1:]
 
 
 def sweep_rate(header: dict, ended: list[dict]) -> str:
