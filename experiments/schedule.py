@@ -89,7 +89,9 @@ def pacer(batch: Sequence[Sequence[str]]) -> Pick | None:
     pace. An agent's pace is the seconds per unit of cost its jobs of the batch took; for an
     agent none of whose jobs has ended yet, that of all the jobs that ended (1 before any has);
     and at least what its running jobs have already run. So an agent found slow has its jobs
-    start sooner, which the cost alone cannot know; ties keep the batch's order. None for a
+    start sooner, which the cost alone cannot know. On a tie, an agent with a job running and
+    none ended goes first: its pace is only known to be at least the one it ties at, so it is
+    expected to be larger (a censored time); other ties keep the batch's order. None for a
     batch with a job not recorded."""
     if not checked(batch):
         return None
@@ -102,7 +104,15 @@ def pacer(batch: Sequence[Sequence[str]]) -> Pick | None:
         passed = [running[i] / costs[i] for i in running if agents[i] == agent]
         return max([ended, *passed])
 
+    def unended(agent: str, took: Mapping[int, float], running: Mapping[int, float]) -> bool:
+        """Whether ``agent`` has a job running and none ended."""
+        return any(agents[i] == agent for i in running) and all(agents[i] != agent for i in took)
+
     def pick(waiting: Sequence[int], took: Mapping[int, float], running: Mapping[int, float]):
-        return max(waiting, key=lambda i: (costs[i] * pace(agents[i], took, running), -i))
+        def key(i: int) -> tuple[float, bool, int]:
+            agent = agents[i]
+            return costs[i] * pace(agent, took, running), unended(agent, took, running), -i
+
+        return max(waiting, key=key)
 
     return pick

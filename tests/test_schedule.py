@@ -73,8 +73,16 @@ def test_an_agent_found_slow_has_its_jobs_start_sooner():
 
 def test_a_running_job_that_has_run_long_makes_its_agent_slow():
     pick = pacer_of("obstacles=30", "obstacles=20")
-    assert pick((3, 4), {0: 2.0}, {1: 1.0}) == 3  # basic has run half fuzzy's time: a tie
     assert pick((3, 4), {0: 2.0}, {1: 8.0}) == 4  # basic past 4 times fuzzy's pace
+
+
+def test_on_a_tie_an_agent_still_running_its_first_job_goes_first():
+    pick = pacer_of("obstacles=30", "obstacles=20")
+    # basic has run half fuzzy's time: both at fuzzy's pace, but basic's is only a lower bound
+    assert pick((3, 4), {0: 2.0}, {1: 1.0}) == 4
+    assert pick((3, 4), {0: 2.0}, {1: 2.0}) == 4  # the default sweep's tie: both ran as long
+    assert pick((3, 5), {0: 2.0}, {1: 1.0}) == 3  # apf has no job running: fuzzy's order
+    assert pick((3, 4), {0: 2.0, 1: 2.0}, {}) == 3  # both ended: the batch's order
 
 
 def test_a_batch_with_a_job_the_checks_did_not_see_has_no_pacer():
