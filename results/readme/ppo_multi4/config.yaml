@@ -3,7 +3,7 @@ env:
   substeps: 5
   collision_slop_m: 0.001
   solver_iterations: 20
-  forcing: auto
+  forcing: batched
   max_time_s: null
   arrival_tolerance_m: 0.05
   terminate_on_collision: false
