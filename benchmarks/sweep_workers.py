@@ -13,12 +13,18 @@ this machine: the bound a zero fixed cost and perfectly balanced workers would r
 ratios are also given round by round: a round's runs follow each other, so the machine's
 drifting pace (a shared virtual machine) changes less within a pair than between rounds.
 
+Where each sweep's time goes, from the moment each of its output lines arrives: the start to
+Hydra's ``Launching`` line, the wait of the worker that ends first (between the last two jobs'
+``done`` lines), the last job to the printed tables (tables and figures written), and the
+exit.
+
 Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import hashlib
 import os
 import statistics
@@ -32,16 +38,48 @@ SWEEP = ["obstacles=20,30"]  # the default sweep, as `make sweep` runs it
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def sweep(n_jobs: int, args: list[str], root: Path) -> tuple[float, str]:
-    """Wall time (s) of the sweep ``args`` with ``n_jobs`` workers, and the md5 of its
-    episodes.csv."""
+PHASES = {
+    "launch": "start to the jobs' launch",
+    "wait": "the worker that ends first waits for the other",
+    "tail": "last job to the tables printed",
+    "exit": "to the exit",
+}
+"""What ``Run.phases`` holds (s), as the report names it."""
+
+
+@dataclasses.dataclass
+class Run:
+    """One sweep: its wall time (s), the md5 of its episodes.csv, and its ``PHASES``."""
+
+    wall: float
+    digest: str
+    phases: dict[str, float]
+
+
+def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
+    """The sweep ``args`` with ``n_jobs`` workers, timed."""
     command = [sys.executable, "-m", "experiments.sweep", *args]
     command.append(f"hydra.launcher.n_jobs={n_jobs}")
     env = {**os.environ, "SUR_RESULTS": str(root)}
     start = time.perf_counter()
-    subprocess.run(command, env=env, check=True, stdout=subprocess.DEVNULL)
+    launched, done, table = None, [], None
+    with subprocess.Popen(command, env=env, stdout=subprocess.PIPE, text=True) as child:
+        for line in child.stdout:
+            now = time.perf_counter() - start
+            if launched is None and "Launching" in line:
+                launched = now
+            elif " done: " in line:
+                done.append(now)
+            elif table is None and line.startswith("| scenario"):
+                table = now
     wall = time.perf_counter() - start
-    return wall, hashlib.md5((root / "latest" / "episodes.csv").read_bytes()).hexdigest()
+    if child.returncode or launched is None or not done or table is None:
+        raise SystemExit(f"the sweep {' '.join(command)} failed (exit status {child.returncode})")
+    phases = {"launch": launched, "tail": table - done[-1], "exit": wall - table}
+    if len(done) > 1 and n_jobs > 1:
+        phases["wait"] = done[-1] - done[-2]
+    digest = hashlib.md5((root / "latest" / "episodes.csv").read_bytes()).hexdigest()
+    return Run(wall, digest, phases)
 
 
 def jobs_only(args: list[str]) -> None:
@@ -76,17 +114,16 @@ def main() -> None:
     if options.jobs_only:
         jobs_only(options.sweep)
         return
-    walls: dict[int, list[float]] = {1: [], 2: []}
+    runs: dict[int, list[Run]] = {1: [], 2: []}
     plain: dict[int, list[float]] = {1: [], 2: []}
-    digests = set()
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(options.rounds):
-            for n_jobs in walls:
-                wall, digest = sweep(n_jobs, options.sweep, Path(tmp) / f"{k}_{n_jobs}")
-                walls[n_jobs].append(wall)
-                digests.add(digest)
+            for n_jobs in runs:
+                runs[n_jobs].append(sweep(n_jobs, options.sweep, Path(tmp) / f"{k}_{n_jobs}"))
             for count in plain:
                 plain[count].append(copies(count, options.sweep))
+    walls = {n_jobs: [run.wall for run in done] for n_jobs, done in runs.items()}
+    digests = {run.digest for done in runs.values() for run in done}
     if len(digests) != 1:
         raise SystemExit(f"the runs wrote different episodes.csv: md5 {sorted(digests)}")
     print(
@@ -98,6 +135,9 @@ def main() -> None:
     ratio = statistics.median(walls[1]) / statistics.median(walls[2])
     print(f"  2 workers are {ratio:.2f} times faster than 1 (medians)")
     print(f"  round by round: {paired(walls[1], walls[2])}")
+    print("where the time goes (range over the runs):")
+    for key, name in PHASES.items():
+        print(f"  {name}: {phase_spans(runs, key)}")
     print("ceiling, the jobs' episodes in plain processes:")
     print(f"  one alone: {shown(plain[1])}")
     print(f"  two copies at once: {shown(plain[2])}")
@@ -111,6 +151,18 @@ def paired(slow: list[float], fast: list[float]) -> str:
     less within a round than between rounds, so the pairs compare like with like."""
     ratios = [a / b for a, b in zip(slow, fast, strict=True)]
     return f"{', '.join(f'{r:.2f}' for r in ratios)} (median {statistics.median(ratios):.2f})"
+
+
+def phase_spans(runs: dict[int, list[Run]], key: str) -> str:
+    """The range of phase ``key`` in the runs of each worker count that have it."""
+    spans = {n: [run.phases[key] for run in done if key in run.phases] for n, done in runs.items()}
+    return "; ".join(f"{n} worker(s) {spread(times)}" for n, times in spans.items() if times)
+
+
+def spread(times: list[float]) -> str:
+    """The range of ``times`` (s)."""
+    low, high = min(times), max(times)
+    return f"{low:.2f} s" if f"{low:.2f}" == f"{high:.2f}" else f"{low:.2f}-{high:.2f} s"
 
 
 def shown(times: list[float]) -> str:
