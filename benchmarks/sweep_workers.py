@@ -73,8 +73,10 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
             elif table is None and line.startswith("| scenario"):
                 table = now
     wall = time.perf_counter() - start
-    if child.returncode or launched is None or not done or table is None:
+    if child.returncode:
         raise SystemExit(f"the sweep {' '.join(command)} failed (exit status {child.returncode})")
+    if launched is None or not done or table is None:
+        raise SystemExit(f"the sweep {' '.join(command)} printed no launch, job or table line")
     phases = {"launch": launched, "tail": table - done[-1], "exit": wall - table}
     if len(done) > 1 and n_jobs > 1:
         phases["wait"] = done[-1] - done[-2]
