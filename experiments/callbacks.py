@@ -27,7 +27,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import formats, job, pool, progress, tables
+from experiments import formats, interrupts, job, pool, progress, tables
 from experiments.cli import first_line, grid
 from experiments.episode import load_episodes
 
@@ -221,7 +221,8 @@ class Aggregate(Callback):
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
         try:
-            self.finish(sweep_dir, pool.workers(config))
+            with interrupts.let_through():
+                self.finish(sweep_dir, pool.workers(config))
         except Exception as error:  # recorded for the exit status, said in one line
             message = f"{type(error).__name__}: {first_line(error)}"
             formats.write_json({"aggregate": message}, sweep_dir / job.FAILED)

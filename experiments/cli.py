@@ -35,6 +35,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
+from experiments import interrupts
 from sandbox.params import ConfigError, Rule
 
 BAD_INPUT = 2
@@ -212,7 +213,7 @@ def preflight(
     if overrides is None:
         return None
     parsed = OverridesParser.create().parse_overrides(overrides)
-    with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
+    with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
         if multirun and master.hydra.runtime.choices.get("hydra/sweeper") not in GRID_SWEEPERS:
@@ -243,7 +244,7 @@ def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
     from hydra import initialize_config_module
 
     parsed = OverridesParser.create().parse_overrides(list(overrides))
-    with initialize_config_module(CONFIG_MODULE, version_base="1.3"):
+    with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         return _master(config_name, parsed)
 
 
@@ -315,6 +316,7 @@ def _plain(override: Override) -> bool:
 
 def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConfig:
     """Job ``job``'s composed config, checked. An error names the job when there are several."""
+    interrupts.checkpoint()  # between two compositions: a Ctrl-C held back stops here
     where = f" (job {' '.join(job)})" if multirun and job else ""
     try:
         check(cfg)

@@ -31,6 +31,8 @@ from typing import Any, TypeVar
 
 from omegaconf import DictConfig, OmegaConf
 
+from experiments import interrupts
+
 log = logging.getLogger(__name__)
 
 T = TypeVar("T")
@@ -122,19 +124,20 @@ def fork_map(
 
     try:
         _fork(function, items, min(workers, len(items)), busy, forked)
-        for conn in list(busy):
-            start(conn)
-        while busy:
-            if idle is not None and len(waiting) + len(busy) < workers:
-                _run_idle(idle)
-                idle = None
-            for conn in wait(list(busy)):
-                index, failed, value = _receive(conn, busy)
-                took[index] = time.monotonic() - started[index]
-                if failed:
-                    raise value
-                results[index] = value
+        with interrupts.let_through():
+            for conn in list(busy):
                 start(conn)
+            while busy:
+                if idle is not None and len(waiting) + len(busy) < workers:
+                    _run_idle(idle)
+                    idle = None
+                for conn in wait(list(busy)):
+                    index, failed, value = _receive(conn, busy)
+                    took[index] = time.monotonic() - started[index]
+                    if failed:
+                        raise value
+                    results[index] = value
+                    start(conn)
     except BaseException:
         _end(forked)
         raise

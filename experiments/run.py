@@ -21,7 +21,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from experiments import callbacks, cli, formats, job, progress, tables
+from experiments import callbacks, cli, formats, interrupts, job, progress, tables
 from experiments.metrics import REACHED_ONLY
 from sandbox.params import ConfigError
 from sandbox.record import Frames, check_path, save_animation
@@ -71,7 +71,7 @@ def metrics_table(summary: pd.DataFrame) -> pd.DataFrame:
 @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="run")
 def run(cfg: DictConfig) -> None:
     """The Hydra task: ``run_condition``; a bad value found only now still ends in one line."""
-    with cli.bad_input_exits():
+    with cli.bad_input_exits(), interrupts.let_through():
         run_condition(cfg)
 
 
@@ -85,7 +85,8 @@ def launch(argv: list[str]) -> int:
     """Check the run with the command line ``argv``, then run it; the exit status."""
     cli.preflight("run", argv, check)
     sys.argv[1:] = argv  # what hydra.main reads
-    run()
+    with interrupts.held():  # let through in run_condition
+        run()
     return 0
 
 

@@ -36,7 +36,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, open_dict
 
-from experiments import callbacks, cli, job, pool, progress, schedule
+from experiments import callbacks, cli, interrupts, job, pool, progress, schedule
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -60,7 +60,8 @@ def run_one(cfg: DictConfig) -> None:
         cfg.variant = job.split_overrides(hc.overrides.task)[1]
     folder, sweep_dir = Path(hc.runtime.output_dir), Path(hc.sweep.dir)
     name = folder.relative_to(sweep_dir.absolute()).as_posix()
-    result = job.run_job(cfg, folder, name)
+    with interrupts.let_through():
+        result = job.run_job(cfg, folder, name)
     log.info(progress.job_ended(sweep_dir, name, result.status, result.episodes, result.seconds))
 
 
@@ -149,7 +150,9 @@ def launch(config_name: str, argv: list[str]) -> int:
         argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
     sys.argv[1:] = argv  # what hydra.main reads
     try:
-        hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)(run_one)()
+        with interrupts.held():  # let through in the jobs, the workers' wait, the aggregate
+            main = hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)
+            main(run_one)()
     except KeyboardInterrupt:
         if plan is None:
             raise

@@ -31,7 +31,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import cli, job
+from experiments import cli, interrupts, job
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -211,7 +211,8 @@ def main(cfg: DictConfig) -> None:
     with cli.bad_input_exits():
         hc = HydraConfig.get()
         folder = Path(hc.runtime.output_dir)
-        curve = train(cfg, folder)
+        with interrupts.let_through():
+            curve = train(cfg, folder)
         last = curve.iloc[-1] if len(curve) else None
         if last is not None:
             print(
@@ -222,4 +223,4 @@ def main(cfg: DictConfig) -> None:
 
 
 if __name__ == "__main__":
-    cli.main(main)
+    cli.main(interrupts.held()(main))  # Ctrl-C held back while Hydra works, let through in train

@@ -1,0 +1,76 @@
+"""Ctrl-C held back while Hydra and OmegaConf work, let through where the project's code runs.
+
+Python raises Ctrl-C as a ``KeyboardInterrupt`` at whatever line runs. Raised inside OmegaConf's
+bookkeeping (a config's flags set, then restored in a ``finally``), it leaves a node half-made,
+and the restoring code fails with an unrelated error (``'NoneType' object has no attribute
+'_invalidate_flags_cache'``), which Hydra reports as a failed run with exit status 1. A sweep
+interrupted just as one job ended and Hydra composed the next one's config did so about once in
+thirty. So the entry points hold Ctrl-C back (``held``) while Hydra composes, checks and starts
+jobs, and let it through (``let_through``) in the project's own long parts: a job's episodes,
+the main process's wait for its workers, the aggregate, a training run. A Ctrl-C held back is
+raised as soon as such a part starts, at a ``checkpoint``, or when the held block ends: a
+moment later, never lost.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+from collections.abc import Iterator
+from types import FrameType
+
+
+class _State:
+    """Whether Ctrl-C is held back now, and whether one came meanwhile."""
+
+    held = False
+    pending = False
+
+
+def _on_ctrl_c(signum: int, frame: FrameType | None) -> None:
+    if _State.held:
+        _State.pending = True
+    else:
+        raise KeyboardInterrupt
+
+
+def checkpoint() -> None:
+    """Raise the Ctrl-C held back, if one came: a point where stopping is safe."""
+    if _State.pending:
+        _State.pending = False
+        raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
+def held() -> Iterator[None]:
+    """Hold Ctrl-C back within the block. The handler is installed only where Ctrl-C raises
+    ``KeyboardInterrupt`` now (Python's default, in the main thread): a process started in a
+    shell's background, which ignores Ctrl-C, keeps ignoring it."""
+    install = (
+        threading.current_thread() is threading.main_thread()
+        and signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    )
+    if install:
+        signal.signal(signal.SIGINT, _on_ctrl_c)
+    before, _State.held = _State.held, True
+    try:
+        yield
+    finally:
+        _State.held = before
+        if install:
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+        if not before:
+            checkpoint()
+
+
+@contextlib.contextmanager
+def let_through() -> Iterator[None]:
+    """Let Ctrl-C through within the block, inside a ``held`` one: the project's own code,
+    which an interrupt leaves consistent."""
+    before, _State.held = _State.held, False
+    try:
+        checkpoint()
+        yield
+    finally:
+        _State.held = before
