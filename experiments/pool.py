@@ -97,9 +97,9 @@ def fork_map(
     results and the items' indices. An exception of ``function`` is raised here, the first one
     met; a worker that dies raises ``WorkerDied``. ``idle`` runs in this process once fewer
     items are left than ``workers``, on the core a worker leaves free (a warning if it fails).
-    Workers ignore Ctrl-C, and die with this process; interrupted or failing, it ends them
-    before it raises. With one worker, one item, or no fork (``FORKS``), everything runs here,
-    in order, and ``idle`` is not called."""
+    Workers ignore Ctrl-C, and die with this process; interrupted (Ctrl-C reaches its wait even
+    inside ``interrupts.held``) or failing, it ends them before it raises. With one worker, one
+    item, or no fork (``FORKS``), everything runs here, in order, and ``idle`` is not called."""
     if workers <= 1 or len(items) <= 1 or not FORKS:
         return [function(item) for item in items]
     results: list[Any] = [None] * len(items)
