@@ -105,7 +105,13 @@ def test_a_failing_idle_is_a_warning_and_the_items_go_on(caplog):
     def broken() -> None:
         raise ImportError("no such module")
 
-    assert pool.fork_map(abs, [-1, -2, -3], 2, idle=broken) == [1, 2, 3]
+    def nap(seconds: float) -> float:
+        time.sleep(seconds)
+        return seconds
+
+    # The last item still runs when the first two have ended: idle has its moment. (Three
+    # instant items could all end before the main process looks, and idle would not run.)
+    assert pool.fork_map(nap, [0.2, 0.2, 1.0], 2, idle=broken) == [0.2, 0.2, 1.0]
     assert "the idle work failed, the jobs go on: ImportError: no such module" in caplog.text
 
 
