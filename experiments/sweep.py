@@ -151,8 +151,10 @@ def launch(config_name: str, argv: list[str]) -> int:
     sys.argv[1:] = argv  # what hydra.main reads
     try:
         with interrupts.held():  # let through in the jobs, the workers' wait, the aggregate
-            main = hydra.main(version_base="1.3", config_path="pkg://conf", config_name=config_name)
-            main(run_one)()
+            decorate = hydra.main(
+                version_base="1.3", config_path="pkg://conf", config_name=config_name
+            )
+            decorate(run_one)()
     except KeyboardInterrupt:
         if plan is None:
             raise
