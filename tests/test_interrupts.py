@@ -85,6 +85,7 @@ def test_a_ctrl_c_during_hydras_composition_leaves_every_config_whole():
         expected = OmegaConf.to_yaml(compose("sweep", overrides=["obstacles=20"]))
         for _ in range(20):
             timer = threading.Timer(rng.uniform(0.0, 0.05), ctrl_c)
+            cfg = None  # no config kept from the round before
             with pytest.raises(KeyboardInterrupt), interrupts.held():
                 timer.start()
                 cfg = compose("sweep", overrides=["obstacles=20"])
