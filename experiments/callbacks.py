@@ -200,8 +200,8 @@ AGGREGATE_IMPORTS = ("scipy.stats", "experiments.figures")
 
 
 def import_aggregate() -> None:
-    """Import ``AGGREGATE_IMPORTS``: what the forked launcher's main process does on the core
-    a worker leaves free at the end of a sweep (``when_idle``), so that the aggregate, when the
+    """Import ``AGGREGATE_IMPORTS``: what the forked launcher's main process does near the end
+    of a sweep (``when_idle``: once the last job has started), so that the aggregate, when the
     last job ends, finds the modules loaded."""
     for module in AGGREGATE_IMPORTS:
         importlib.import_module(module)

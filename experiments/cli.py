@@ -329,14 +329,19 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 
 def _check_launcher(master: DictConfig) -> None:
     """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
-    per core; and the forked one's hooks: null, or the dotted path of a function."""
+    per core; and the forked one's hooks: null, or the dotted path of a function; and its
+    ``share_seeds``: true or false."""
     from experiments.pool import PARALLEL_LAUNCHERS
 
     launcher = master.hydra.runtime.choices.get("hydra/launcher")
     if launcher not in PARALLEL_LAUNCHERS:
         return
-    for hook in ("when_idle", "next_job") if launcher == "forked" else ():
-        _check_function(f"hydra.launcher.{hook}", master.hydra.launcher.get(hook))
+    if launcher == "forked":
+        for hook in ("when_idle", "next_job"):
+            _check_function(f"hydra.launcher.{hook}", master.hydra.launcher.get(hook))
+        share = master.hydra.launcher.get("share_seeds")
+        if not isinstance(share, bool):
+            raise ConfigError(f"hydra.launcher.share_seeds={share} must be true or false")
     n_jobs = master.hydra.launcher.get("n_jobs")
     try:
         good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0

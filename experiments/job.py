@@ -23,6 +23,7 @@ callback if any job raises.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -30,7 +31,7 @@ import logging
 import math
 import time
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +40,7 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
-from experiments import progress
+from experiments import progress, sharing
 from experiments.episode import Episode, run_episode, save_episodes
 from experiments.formats import write_atomic, write_csv, write_json
 from experiments.stats import CORRECTIONS
@@ -196,6 +197,32 @@ def condition(env) -> dict[str, Any]:
     }
 
 
+@contextlib.contextmanager
+def episode_runner(
+    cfg: DictConfig | dict[str, Any], frames: list | None = None
+) -> Iterator[Callable[[int], tuple[list[dict[str, Any]], Episode]]]:
+    """``run(k)``: the rows and the episode of the condition's k-th seed (``seeds_of``), all
+    from one environment and one controller per robot, made here; ``frames`` (a list) gets the
+    rendered frames of k = 0. ``cfg`` may be the resolved config as plain containers (what
+    ``run_episodes`` hands the workers that share a job's episodes)."""
+    cfg = cfg if isinstance(cfg, DictConfig) else OmegaConf.create(cfg)
+    seeds = seeds_of(cfg)
+    env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
+    try:
+        controllers = make_controllers(cfg, len(env.possible_agents))
+        reading = cfg.get("reading", {}).get("name", "")
+
+        def run(k: int) -> tuple[list[dict[str, Any]], Episode]:
+            episode = run_episode(env, controllers, seeds[k], frames=frames if k == 0 else None)
+            head = {**condition(env), "reading": reading, "variant": cfg.get("variant") or ""}
+            head["agent"] = cfg.agent.label
+            return [{**head, **row} for row in episode.rows], episode
+
+        yield run
+    finally:
+        env.close()
+
+
 def run_episodes(
     cfg: DictConfig,
     frames: list | None = None,
@@ -204,25 +231,18 @@ def run_episodes(
     """Run the condition's episodes; its rows (sorted) and its episodes in seed order.
 
     With ``frames`` (a list) the first episode's rendered frames are appended to it.
-    ``on_episode(done, total)`` is called after each episode.
+    ``on_episode(done, total)`` is called after each episode. In a sweep on forked workers,
+    workers with no job left may run some of the episodes (``experiments.sharing``): the same
+    rows and episodes.
     """
-    seeds = seeds_of(cfg)
-    env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
-    rows, episodes = [], []
-    try:
-        controllers = make_controllers(cfg, len(env.possible_agents))
-        for k, seed in enumerate(seeds):
-            episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
-            reading = cfg.get("reading", {}).get("name", "")
-            head = {**condition(env), "reading": reading, "variant": cfg.get("variant") or ""}
-            head["agent"] = cfg.agent.label
-            rows += [{**head, **row} for row in episode.rows]
-            episodes.append(episode)
-            if on_episode is not None:
-                on_episode(k + 1, len(seeds))
-    finally:
-        env.close()
-    return sort_rows(pd.DataFrame(rows)), episodes
+    count = len(seeds_of(cfg))
+    if frames is None:  # the resolved config: what another worker can build the same run from
+        recipe = (episode_runner, (OmegaConf.to_container(cfg, resolve=True),))
+    else:
+        recipe = (episode_runner, (cfg, frames))
+    results = sharing.map_shared(recipe, count, on_episode, share=frames is None)
+    rows = [row for episode_rows, _ in results for row in episode_rows]
+    return sort_rows(pd.DataFrame(rows)), [episode for _, episode in results]
 
 
 def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:

@@ -88,6 +88,7 @@ def fork_map(
     workers: int,
     idle: Callable[[], None] | None = None,
     pick: Pick | None = None,
+    share: Callable[[T], None] | None = None,
 ) -> list[R]:
     """``[function(item) for item in items]``, run by up to ``workers`` processes forked from
     this one, each taking the next item when it ends one: the first waiting one, or the one
@@ -96,11 +97,16 @@ def fork_map(
     ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
     results and the items' indices. An exception of ``function`` is raised here, the first one
     met; a worker that dies raises ``WorkerDied``. ``idle`` runs in this process once fewer
-    items are left than ``workers``, on the core a worker leaves free (a warning if it fails).
+    items are left than ``workers``, on the core a worker leaves free, or, with ``share``, once
+    no item is waiting (a warning if it fails). With ``share``, a worker that finds no item
+    waiting is not stopped while items run: it calls ``share(item)`` for each running item it
+    has not shared yet, the one started last first (``experiments.sharing``: it runs part of
+    that item's work); what ``share`` returns is dropped, what it raises is raised here.
     Workers ignore Ctrl-C, and die with this process; interrupted (Ctrl-C reaches its wait even
     inside ``interrupts.held``) or failing, it ends them before it raises. With one worker, one
-    item, or no fork (``FORKS``), everything runs here, in order, and ``idle`` is not called."""
-    if workers <= 1 or len(items) <= 1 or not FORKS:
+    item and no ``share``, or no fork (``FORKS``), everything runs here, in order, and ``idle``
+    is not called."""
+    if workers <= 1 or (len(items) <= 1 and share is None) or not FORKS:
         return [function(item) for item in items]
     results: list[Any] = [None] * len(items)
     waiting = list(range(len(items)))
@@ -108,10 +114,18 @@ def fork_map(
     took: dict[int, float] = {}
     busy: dict[Connection, BaseProcess] = {}
     forked: list[BaseProcess] = []
+    sharing: dict[Connection, int] = {}  # worker -> the running item it shares
+    shared: set[tuple[Connection, int]] = set()
 
     def start(conn: Connection) -> None:
-        """Give the worker of ``conn`` its next item, or tell it to stop."""
+        """Give the worker of ``conn`` its next item, a running item to share, or a stop."""
         if not waiting:
+            running = [i for i in reversed(started) if i not in took and (conn, i) not in shared]
+            if share is not None and running:
+                sharing[conn] = running[0]
+                shared.add((conn, running[0]))
+                _send(conn, (running[0], True), busy)
+                return
             _send(conn, None, busy)
             del busy[conn]
             return
@@ -120,23 +134,27 @@ def fork_map(
         index = waiting[0] if pick is None else pick(tuple(waiting), dict(took), running)
         waiting.remove(index)
         started[index] = now
-        _send(conn, index, busy)
+        _send(conn, (index, False), busy)
 
     try:
-        _fork(function, items, min(workers, len(items)), busy, forked)
+        count = workers if share is not None else min(workers, len(items))
+        _fork(function, share, items, count, busy, forked)
         with interrupts.let_through():
             for conn in list(busy):
                 start(conn)
             while busy:
-                if idle is not None and len(waiting) + len(busy) < workers:
+                if idle is not None and (
+                    not waiting if share else len(waiting) + len(busy) < workers
+                ):
                     _run_idle(idle)
                     idle = None
                 for conn in wait(list(busy)):
                     index, failed, value = _receive(conn, busy)
-                    took[index] = time.monotonic() - started[index]
                     if failed:
                         raise value
-                    results[index] = value
+                    if sharing.pop(conn, None) is None:
+                        took[index] = time.monotonic() - started[index]
+                        results[index] = value
                     start(conn)
     except BaseException:
         _end(forked)
@@ -148,6 +166,7 @@ def fork_map(
 
 def _fork(
     function: Callable[[Any], Any],
+    share: Callable[[Any], Any] | None,
     items: Sequence[Any],
     count: int,
     busy: dict[Connection, BaseProcess],
@@ -161,7 +180,7 @@ def _fork(
         for _ in range(count):
             conn, child_end = context.Pipe()
             inherited = list(busy)  # the pipes of earlier workers, which this one closes
-            args = (function, items, child_end, inherited, os.getpid())
+            args = (function, share, items, child_end, inherited, os.getpid())
             process = context.Process(target=_serve, args=args, name="sur-worker")
             process.start()
             forked.append(process)
@@ -173,12 +192,14 @@ def _fork(
 
 def _serve(
     function: Callable[[Any], Any],
+    share: Callable[[Any], Any] | None,
     items: Sequence[Any],
     conn: Connection,
     inherited: list[Connection],
     parent: int,
 ) -> None:
-    """A worker's life: item indices in, ``(index, failed, result or error)`` out, until None."""
+    """A worker's life: ``(index, whether to share it)`` in, ``(index, failed, result or
+    error)`` out, until None."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
@@ -186,9 +207,10 @@ def _serve(
         os._exit(1)
     for other in inherited:
         other.close()
-    while (index := conn.recv()) is not None:
+    while (task := conn.recv()) is not None:
+        index, sharing = task
         try:
-            message = (index, False, function(items[index]))
+            message = (index, False, (share if sharing else function)(items[index]))
         except BaseException as error:  # SystemExit too: raised in the main process, as there
             message = (index, True, error)
         try:
@@ -198,10 +220,13 @@ def _serve(
             conn.send((index, True, RuntimeError(f"{why}: {type(error).__name__}: {error}")))
 
 
-def _send(conn: Connection, index: int | None, busy: dict[Connection, BaseProcess]) -> None:
-    """Give the worker of ``conn`` item ``index`` (None: stop)."""
+def _send(
+    conn: Connection, task: tuple[int, bool] | None, busy: dict[Connection, BaseProcess]
+) -> None:
+    """Give the worker of ``conn`` its ``task``: an item's index and whether to share it (a
+    running item) or run it; None: stop."""
     try:
-        conn.send(index)
+        conn.send(task)
     except OSError:
         raise WorkerDied(_death(busy[conn])) from None
 

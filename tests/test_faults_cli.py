@@ -60,6 +60,7 @@ def preflight_error(*argv: str, config: str = "sweep") -> str:
         (["hydra.launcher.next_job=no.such.pacer"], ["next_job=no.such.pacer", "No module named"]),
         (["hydra.launcher.when_idle=os"], ["when_idle=os", "give module.function"]),
         (["hydra.launcher.when_idle=[1]"], ["when_idle=[1]", "dotted path of a function"]),
+        (["hydra.launcher.share_seeds=maybe"], ["share_seeds=maybe", "true or false"]),
     ],
 )
 def test_bad_values_stop_the_sweep_before_anything_is_built(argv, words):

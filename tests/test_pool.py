@@ -98,6 +98,17 @@ def test_idle_runs_once_when_fewer_items_are_left_than_workers(tmp_path):
     ended_at_idle.clear()
     pool.fork_map(work, [3.0, 3.0], 3, idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))))
     assert ended_at_idle == [3]  # a core free from the start: before any of these two ended
+    ended_at_idle.clear()
+    shared = []
+    pool.fork_map(
+        work,
+        [0.2, 1.0, 1.0],
+        2,
+        idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))),
+        share=shared.append,
+    )
+    assert ended_at_idle == [6]  # with share: once the last item has started (5 + 1 ended)
+    assert shared == []  # share runs in the workers: this list is their copy
 
 
 @forks
@@ -213,7 +224,7 @@ def test_the_sweeps_worker_count_is_its_launchers(overrides, count):
     assert pool.workers(master(*overrides)) == count
 
 
-def test_the_forked_launcher_imports_the_aggregates_modules_when_a_core_is_free():
+def test_the_forked_launcher_imports_the_aggregates_modules_near_the_end():
     launcher = master().hydra.launcher
     assert launcher.n_jobs == -1
     assert get_method(launcher.when_idle) is callbacks.import_aggregate
