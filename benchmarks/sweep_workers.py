@@ -87,9 +87,10 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
 def jobs_only(args: list[str]) -> None:
     """In a child process: compose the sweep's jobs (as its checks do) and run their
     episodes, nothing else."""
-    from experiments import cli, job
+    from experiments import cli, job, sweep
 
     cli.register_resolvers()
+    args = sweep.chunked(args, cli.master_config("sweep", args))  # chunk=: every part's seeds
     plan = cli.preflight("sweep", args, lambda cfg: None)
     for _, cfg in plan.jobs:
         job.run_episodes(cfg)
@@ -139,7 +140,8 @@ def main() -> None:
     print(f"  round by round: {paired(walls[1], walls[2])}")
     print("where the time goes (range over the runs):")
     for key, name in PHASES.items():
-        print(f"  {name}: {phase_spans(runs, key)}")
+        if spans := phase_spans(runs, key):  # a sweep of one job has no wait
+            print(f"  {name}: {spans}")
     print("ceiling, the jobs' episodes in plain processes:")
     print(f"  one alone: {shown(plain[1])}")
     print(f"  two copies at once: {shown(plain[2])}")
