@@ -13,6 +13,7 @@ from tests.test_sweep import sweep
 
 forks = pytest.mark.skipif(not pool.FORKS, reason="fork_map forks on Linux only")
 
+
 @contextlib.contextmanager
 def slow_squares(nap_s: float, owner: int | None = None):
     """A recipe's function: ``run(k)`` is ``(k * k, pid)`` after a nap; given the pid of the
