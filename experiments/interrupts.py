@@ -9,7 +9,9 @@ thirty. So the entry points hold Ctrl-C back (``held``) while Hydra composes, ch
 jobs, and let it through (``let_through``) in the project's own long parts: a job's episodes,
 the main process's wait for its workers, the aggregate, a training run. A Ctrl-C held back is
 raised as soon as such a part starts, at a ``checkpoint``, or when the held block ends: a
-moment later, never lost.
+moment later, never lost. A Ctrl-C let through is recorded too, until it leaves the part: where
+Python drops the exception (it came during a finalizer the garbage collector ran, such as
+pymunk's for a space), it is raised at the next ``checkpoint`` or when the part ends.
 """
 
 from __future__ import annotations
@@ -29,9 +31,8 @@ class _State:
 
 
 def _on_ctrl_c(signum: int, frame: FrameType | None) -> None:
-    if _State.held:
-        _State.pending = True
-    else:
+    _State.pending = True
+    if not _State.held:
         raise KeyboardInterrupt
 
 
@@ -72,5 +73,9 @@ def let_through() -> Iterator[None]:
     try:
         checkpoint()
         yield
+    except KeyboardInterrupt:
+        _State.pending = False  # raised and on its way: not lost
+        raise
     finally:
         _State.held = before
+    checkpoint()

@@ -148,6 +148,7 @@ def fork_map(
                 ):
                     _run_idle(idle)
                     idle = None
+                    interrupts.checkpoint()  # a Ctrl-C lost in a finalizer the imports ran
                 for conn in wait(list(busy)):
                     index, failed, value = _receive(conn, busy)
                     if failed:

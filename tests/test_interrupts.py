@@ -59,6 +59,25 @@ def test_let_through_raises_a_held_ctrl_c_as_it_starts_and_a_new_one_at_once():
     assert reached == []
 
 
+class Finalized:
+    """Sends a Ctrl-C from its finalizer, where Python prints an exception and drops it."""
+
+    def __del__(self) -> None:
+        ctrl_c()
+        time.sleep(0.05)  # the handler runs here and raises: the exception is dropped
+
+
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_a_ctrl_c_lost_in_a_finalizer_is_raised_when_the_part_ends():
+    reached = []
+    with interrupts.held():
+        with pytest.raises(KeyboardInterrupt), interrupts.let_through():
+            Finalized()  # dropped at once
+            reached.append("ran on")
+        interrupts.checkpoint()  # raised once only
+    assert reached == ["ran on"]
+
+
 def test_a_checkpoint_raises_a_held_ctrl_c_once():
     with interrupts.held():
         ctrl_c()
