@@ -11,7 +11,7 @@ the main process's wait for its workers, the aggregate, a training run. A Ctrl-C
 raised as soon as such a part starts, at a ``checkpoint``, or when the held block ends: a
 moment later, never lost. A Ctrl-C let through is recorded too, until it leaves the part: where
 Python drops the exception (it came during a finalizer the garbage collector ran, such as
-pymunk's for a space), it is raised at the next ``checkpoint`` or when the part ends.
+a physics space's), it is raised at the next ``checkpoint`` or when the part ends.
 """
 
 from __future__ import annotations
