@@ -1,7 +1,7 @@
 """A running job's episodes, shared with the forked workers that have no job left.
 
 At the end of a sweep the last jobs run alone: with the default sweep's 4 jobs on 2 workers, the
-worker that ends first used to wait 0.4-1.2 s for the other. With ``hydra.launcher.share_seeds``
+worker that ends first used to wait 0.4-1.6 s for the other. With ``hydra.launcher.share_seeds``
 (the default) the forked launcher (``hydra_plugins.sur_launcher``) sends such a worker to help a
 running job instead (``pool.fork_map``'s ``share``). The job's own worker and its helpers claim
 the job's episodes one at a time from a counter in shared memory (``Board``, made before the
