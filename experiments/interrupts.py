@@ -11,29 +11,40 @@ the main process's wait for its workers, the aggregate, a training run. A Ctrl-C
 raised as soon as such a part starts, at a ``checkpoint``, or when the held block ends: a
 moment later, never lost. A Ctrl-C let through is recorded too, until it leaves the part: where
 Python drops the exception (it came during a finalizer the garbage collector ran, such as
-a physics space's), it is raised at the next ``checkpoint`` or when the part ends.
+a physics space's), it is raised at the next ``checkpoint`` or when the part ends, and Python's
+report of the dropped exception (a traceback on stderr) is left out.
 """
 
 from __future__ import annotations
 
 import contextlib
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from types import FrameType
 
 
 class _State:
-    """Whether Ctrl-C is held back now, and whether one came meanwhile."""
+    """Whether Ctrl-C is held back now, whether one came meanwhile, and the report of dropped
+    exceptions that ``held`` replaced."""
 
     held = False
     pending = False
+    report = sys.unraisablehook
 
 
 def _on_ctrl_c(signum: int, frame: FrameType | None) -> None:
     _State.pending = True
     if not _State.held:
         raise KeyboardInterrupt
+
+
+def _report(unraisable) -> None:
+    """``sys.unraisablehook`` inside ``held``: a Ctrl-C Python drops is recorded (``pending``)
+    and will be raised, so it is not reported; anything else is, as before."""
+    if not (unraisable.exc_type is KeyboardInterrupt and _State.pending):
+        _State.report(unraisable)
 
 
 def checkpoint() -> None:
@@ -54,6 +65,7 @@ def held() -> Iterator[None]:
     )
     if install:
         signal.signal(signal.SIGINT, _on_ctrl_c)
+        _State.report, sys.unraisablehook = sys.unraisablehook, _report
     before, _State.held = _State.held, True
     try:
         yield
@@ -61,6 +73,7 @@ def held() -> Iterator[None]:
         _State.held = before
         if install:
             signal.signal(signal.SIGINT, signal.default_int_handler)
+            sys.unraisablehook = _State.report
         if not before:
             checkpoint()
 

@@ -6,6 +6,7 @@ import multiprocessing
 import os
 import random
 import signal
+import sys
 import threading
 import time
 
@@ -67,7 +68,7 @@ class Finalized:
         time.sleep(0.05)  # the handler runs here and raises: the exception is dropped
 
 
-@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+@pytest.mark.filterwarnings("error::pytest.PytestUnraisableExceptionWarning")  # not reported
 def test_a_ctrl_c_lost_in_a_finalizer_is_raised_when_the_part_ends():
     reached = []
     with interrupts.held():
@@ -76,6 +77,7 @@ def test_a_ctrl_c_lost_in_a_finalizer_is_raised_when_the_part_ends():
             reached.append("ran on")
         interrupts.checkpoint()  # raised once only
     assert reached == ["ran on"]
+    assert sys.unraisablehook is not interrupts._report  # restored
 
 
 def test_a_checkpoint_raises_a_held_ctrl_c_once():
