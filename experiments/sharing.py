@@ -18,18 +18,17 @@ from __future__ import annotations
 import contextlib
 import logging
 import multiprocessing
-import os
 import pickle
 import shutil
 import tempfile
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
+
+from experiments.formats import write_atomic
 
 log = logging.getLogger(__name__)
-
-T = TypeVar("T")
 
 WAITING, OPEN, CLOSED = 0, 1, 2
 """A slot's states: its job has not published its recipe yet; it shares; it has ended (or
@@ -101,10 +100,7 @@ class Board:
 
 def _write(path: Path, value: Any) -> None:
     """``value`` pickled into ``path``, which appears whole or not at all."""
-    data = pickle.dumps(value)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)
+    write_atomic(path, lambda tmp: tmp.write_bytes(pickle.dumps(value)))
 
 
 _owned: tuple[Board, int] | None = None
