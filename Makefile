@@ -53,6 +53,7 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/against_revision.py
 	$(PY) benchmarks/env_step.py
 	$(PY) benchmarks/sweep_workers.py
+	$(PY) benchmarks/sweep_overhead.py
 	$(PY) benchmarks/compile_times.py
 	$(PY) benchmarks/agents.py
 	$(PY) benchmarks/fuzzy_speed.py

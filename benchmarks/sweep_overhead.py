@@ -1,0 +1,120 @@
+"""What the default sweep's main process does before its jobs and after them, piece by piece.
+
+Most of what ``python -m experiments.sweep obstacles=20,30`` runs before Hydra launches its
+jobs, and after the last one ends, no second worker can share. This process does the same
+steps one by one, with the project's own functions, for ``--rounds`` rounds, and prints the
+time of each: the first round's apart, as it loads what later rounds find loaded, and the
+median of the others.
+
+- before: importing ``experiments.sweep``; composing the master config (``cli.master_config``);
+  the checks (``cli.preflight``: the jobs' compositions, and each job's ``check``, a dry build
+  of its environment and agent, timed one by one); one more composition of the sweep's config,
+  as ``hydra.main`` makes two (for the run mode, then for the multirun);
+- after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
+  default launcher): collecting the job folders (``callbacks.collect``), the tables, and the
+  figures drawn by one and by two forked workers (``callbacks.figures``).
+
+Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+# This file's folder, first on the path when run as a script, would shadow the ``agents``
+# package with benchmarks/agents.py: import from the repo root instead.
+sys.path.remove(str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+SWEEP = ["obstacles=20,30"]  # the default sweep, as `make sweep` runs it
+
+
+def timed(step: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[float, Any]:
+    """Wall time (s) of ``step(*args, **kwargs)``, and what it returned."""
+    start = time.perf_counter()
+    result = step(*args, **kwargs)
+    return time.perf_counter() - start, result
+
+
+def before(steps: dict[str, list[float]]) -> None:
+    """One round of the steps of the sweep's main process before its launch, into ``steps``."""
+    from hydra import compose, initialize_config_module
+
+    from experiments import cli, job
+
+    seconds, master = timed(cli.master_config, "sweep", SWEEP)
+    steps.setdefault("master config (cli.master_config)", []).append(seconds)
+    checks: list[float] = []
+    built: set[str] = set()  # what the round's checks built, shared by its jobs as in a sweep
+
+    def check(cfg: Any) -> None:
+        checks.append(timed(job.check, cfg, built)[0])
+
+    seconds, _ = timed(cli.preflight, "sweep", SWEEP, check, master)
+    steps.setdefault("checks (cli.preflight), all of it", []).append(seconds)
+    steps.setdefault("  of it, the jobs' check calls", []).append(sum(checks))
+    steps.setdefault("  of it, the first job's check", []).append(checks[0])
+    with initialize_config_module(cli.CONFIG_MODULE, version_base="1.3"):
+        seconds, _ = timed(compose, "sweep", [], return_hydra_config=True)
+    steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
+
+
+def after(steps: dict[str, list[float]], folder: Path) -> None:
+    """One round of what the aggregate does after the last job of the sweep in ``folder``."""
+    from experiments import callbacks, tables
+
+    seconds, (episodes, scenes, _) = timed(callbacks.collect, folder)
+    steps.setdefault("collect the job folders", []).append(seconds)
+    rows = episodes.drop(columns="job")
+    seconds, summary = timed(tables.summary, rows)
+    more, comparison = timed(tables.comparison, rows, reference="fuzzy", correction="holm")
+    seconds += more + timed(tables.verdict, comparison)[0]
+    steps.setdefault("tables (summary, comparison, verdicts)", []).append(seconds)
+    for workers in (1, 2):
+        seconds, _ = timed(callbacks.figures, folder, episodes, summary, scenes, workers)
+        steps.setdefault(f"figures, {workers} worker(s)", []).append(seconds)
+
+
+def report(steps: dict[str, list[float]]) -> None:
+    """Print each step's time: the first round's apart, as it loads what later rounds find
+    loaded, and the median of the others."""
+    for name, (first, *rest) in steps.items():
+        then = f", then {statistics.median(rest):.2f} s" if rest else ""
+        print(f"  {name}: first {first:.2f} s{then}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=3, help="rounds of each step")
+    parser.add_argument("--seeds", type=int, default=30, help="episodes per condition")
+    options = parser.parse_args()
+    seconds, _ = timed(importlib.import_module, "experiments.sweep")
+    print(f"python -m experiments.sweep {' '.join(SWEEP)}, its main process")
+    print(f"before the launch: import experiments.sweep {seconds:.2f} s")
+    steps: dict[str, list[float]] = {}
+    for _ in range(options.rounds):
+        before(steps)
+    report(steps)
+    with tempfile.TemporaryDirectory() as root:
+        command = [sys.executable, "-m", "experiments.sweep", *SWEEP, f"seeds={options.seeds}"]
+        env = {**os.environ, "SUR_RESULTS": root}
+        subprocess.run(command, env=env, check=True, stdout=subprocess.DEVNULL)
+        print(f"after the last job ({options.seeds} seeds per condition):")
+        steps = {}
+        for _ in range(options.rounds):
+            after(steps, (Path(root) / "latest").resolve())
+        report(steps)
+
+
+if __name__ == "__main__":
+    main()
