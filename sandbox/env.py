@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Mapping
 from typing import Any, ClassVar
@@ -19,6 +20,7 @@ from sandbox.scene import Layout, Scene, layout, snapshot
 from sandbox.sensors import Choice, configure, observation_fields
 from sandbox.world import FORCING, World
 
+OUTCOME_KEYS = ("contacts", "reached", "success", "time_s")  # what a robot's episode came to
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
 YAW_RATE_BOUND_RAD_S = 10.0
 
@@ -89,11 +91,28 @@ class SURParallelEnv(ParallelEnv):
     Every argument is checked before anything is built (``sandbox.params``: type, finiteness
     and range of each value; the scenario's layout), so a bad one raises a one-line
     ``ConfigError`` and nothing reaches pymunk. ``step`` raises ``ValueError`` naming the agent
-    and the expected shape for an action that is not two finite numbers, for an unknown agent,
-    and when a live agent has no action; it raises gymnasium's ``ResetNeeded`` before the first
-    ``reset`` and once every agent has finished (no phantom steps). As PettingZoo's own
-    ``aec_to_parallel`` does, an action for an agent that has already finished is ignored (it
-    may be ``None``, the AEC API's action for a finished agent, or any valid action).
+    and the expected shape for a live agent's action that is not two finite numbers, for an
+    unknown agent, and when a live agent has no action; it raises gymnasium's ``ResetNeeded``
+    before the first ``reset`` and once every agent has finished (no phantom steps). As
+    PettingZoo's own ``aec_to_parallel`` does, an action for an agent that has already
+    finished is ignored, whatever it holds (``None``, the AEC API's action for a finished
+    agent, NaN, or anything else).
+
+    ## Infos
+    Each robot's ground truth: ``position_m``, ``heading_rad``, ``target_m``, ``clearance_m``
+    (m), and its outcome so far (``OUTCOME_KEYS``): ``contacts`` (contacts begun),
+    ``reached``, ``success`` (reached without a contact) and ``time_s``. ``reset`` gives the
+    same keys as ``step`` (TorchRL builds its specs from them); ``sandbox.wrappers.FixedAgents``
+    leaves the outcome out of its reset infos, for SuperSuit, which merges them over the final
+    step's.
+
+    ## Copies and pickles
+    ``pickle``, ``cloudpickle`` and ``copy.deepcopy`` copy the env by its constructor's
+    arguments: the copy builds its own world, and a copy taken during an episode replays that
+    episode's actions to stand where the original stands, to the last bit. The copy's next
+    unseeded ``reset`` draws from fresh entropy, so copies (as SuperSuit's vector envs make
+    them) play different layouts; ``reset(seed=s)`` gives the copy and the original the same
+    episode. Attributes set on the env after construction and an open window are not copied.
 
     ## Arguments
     ``scenario`` (front, side, random, multi, any ``conf/scenario`` name, or a scenario config
@@ -138,6 +157,24 @@ class SURParallelEnv(ParallelEnv):
         max_cycles: int | None = None,
         **episode: Any,
     ):
+        # What a copy is rebuilt from (see "Copies and pickles"), taken before anything is used.
+        self._config = copy.deepcopy(
+            {
+                "scenario": scenario,
+                "obstacles": obstacles,
+                "obstacle_speed": obstacle_speed,
+                "robots": robots,
+                "target": target,
+                "start": start,
+                "robot": robot,
+                "sonar": sonar,
+                "sensors": sensors,
+                "render_mode": render_mode,
+                "render_size": render_size,
+                "max_cycles": max_cycles,
+                **episode,
+            }
+        )
         self.scenario = scenarios.scenario_config(
             scenario,
             obstacles=obstacles,
@@ -186,8 +223,12 @@ class SURParallelEnv(ParallelEnv):
         self._has_reset = False
         self._obs_space = self._observation_space()
         self._act_space = gymnasium.spaces.Box(-1.0, 1.0, (contract.ACT_SIZE,), np.float32)
+        self.observation_spaces = dict.fromkeys(self.possible_agents, self._obs_space)
+        self.action_spaces = dict.fromkeys(self.possible_agents, self._act_space)
         self.state_space = self._state_space()
         self.np_random, _ = seeding.np_random(None)
+        self._episode: tuple[np.random.Generator, list[dict[str, tuple[float, float]]]] | None
+        self._episode = None  # the generator before reset drew the episode, and its commands
         self._renderer = None
         self._window = None
 
@@ -285,6 +326,7 @@ class SURParallelEnv(ParallelEnv):
         """A new episode; with ``seed`` it is the same episode, to the last bit, every time."""
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
+        self._episode = (copy.deepcopy(self.np_random), [])
         self.world = self._make_world(self.np_random)
         self.agents = list(self.possible_agents)
         self._has_reset = True
@@ -314,23 +356,32 @@ class SURParallelEnv(ParallelEnv):
             raise ValueError(
                 f"actions={show(actions)} must be a dict {{agent: action}} for agents {self.agents}"
             )
-        surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
-        xmax, nmax = self._max_surge_n, self._max_yaw_nm
+        commands = {}
         for agent, action in actions.items():
-            i = self._index.get(agent)
-            if i is None:
+            if agent not in self._index:
                 raise ValueError(
                     f"step(): unknown agent {show(agent)}; the agents are {self.possible_agents}"
                 )
-            if action is None and agent not in self.agents:
-                continue  # PettingZoo's action for an agent that has finished
-            x, n = _action(agent, action)
-            if agent in self.agents:  # a finished robot stays parked, its jets off
-                surge[i] = min(max(x, -1.0), 1.0) * xmax
-                yaw[i] = min(max(n, -1.0), 1.0) * nmax
-        missing = [a for a in self.agents if a not in actions]
+            if agent in self.agents:  # a finished robot's action is ignored, whatever it holds
+                commands[agent] = _action(agent, action)
+        missing = [a for a in self.agents if a not in commands]
         if missing:
             raise ValueError(f"step(): no action for live agent(s) {missing}")
+        result = self._advance(commands)
+        if self.render_mode == "human":
+            self.render()
+        return result
+
+    def _advance(self, commands: dict[str, tuple[float, float]]):
+        """One control period with the live robots' checked (X, N) fractions; ``step``'s result.
+        A finished robot stays parked, its jets off."""
+        self._episode[1].append(commands)
+        surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
+        xmax, nmax = self._max_surge_n, self._max_yaw_nm
+        for agent, (x, n) in commands.items():
+            i = self._index[agent]
+            surge[i] = min(max(x, -1.0), 1.0) * xmax
+            yaw[i] = min(max(n, -1.0), 1.0) * nmax
         world = self.world
         world.step(surge, yaw)
         obs, distance = self._observe()
@@ -359,8 +410,6 @@ class SURParallelEnv(ParallelEnv):
             infos[agent] = self._info(i)
         self._distance = distance
         self.agents = [a for a in self.agents if not (terminations[a] or truncations[a])]
-        if self.render_mode == "human":
-            self.render()
         return observations, rewards, terminations, truncations, infos
 
     def _count_new_contacts(self) -> list[int] | None:
@@ -424,9 +473,29 @@ class SURParallelEnv(ParallelEnv):
         state = np.concatenate(parts).astype(np.float32)
         return np.clip(state, self._state_low, self._state_high, out=state)
 
+    # -- copies ------------------------------------------------------------------------------
+    def __getstate__(self) -> dict[str, Any]:
+        """The constructor's arguments and the current episode's start and commands: pymunk's
+        space holds C pointers, so a copy builds its own world (see "Copies and pickles")."""
+        return {"config": self._config, "episode": self._episode}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        SURParallelEnv.__init__(self, **state["config"])
+        if state["episode"] is not None:
+            self.np_random, commands = state["episode"]
+            self.reset()
+            for step in commands:
+                self._advance(step)
+        self.np_random, _ = seeding.np_random(None)  # its own episodes, unless seeded
+
     # -- rendering ---------------------------------------------------------------------------
-    def render(self) -> np.ndarray | None:
-        """The current frame (``rgb_array``), or draw it in a window (``human``)."""
+    def render(self, mode: str | None = None) -> np.ndarray | None:
+        """The current frame (``rgb_array``), or draw it in a window (``human``).
+
+        Args:
+            mode: ignored; ``render_mode``, given to the constructor, decides (RLlib passes
+                it here again).
+        """
         if self.render_mode is None:
             gymnasium.logger.warn("render() called without a render_mode")
             return None

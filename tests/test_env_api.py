@@ -74,3 +74,45 @@ def test_truncation_after_max_time():
         _, _, terms, truncs, _ = env.step({"sur_0": np.zeros(2)})
     assert truncs == {"sur_0": True} and terms == {"sur_0": False}
     assert env.agents == []
+
+
+def test_space_dicts_name_every_robot_on_the_env_and_through_wrappers():
+    from sandbox.wrappers import FixedAgents
+
+    env = sandbox.parallel_env(scenario="multi", robots=3)
+    for view in (env, FixedAgents(env), sandbox.env(scenario="multi", robots=3)):
+        assert list(view.observation_spaces) == list(view.action_spaces) == env.possible_agents
+        for agent in env.possible_agents:
+            assert view.observation_spaces[agent] == env.observation_space(agent)
+            assert view.action_spaces[agent] == env.action_space(agent)
+
+
+def test_render_takes_and_ignores_a_mode_as_rllib_passes_it():
+    from sandbox.wrappers import FixedAgents
+
+    env = sandbox.parallel_env(scenario="front", render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    np.testing.assert_array_equal(env.render(env.render_mode), frame)
+    np.testing.assert_array_equal(FixedAgents(env).render("rgb_array"), frame)
+
+
+def test_reset_infos_are_the_step_infos_keys_and_the_wrappers_hold_no_outcome():
+    from sandbox.env import OUTCOME_KEYS
+    from sandbox.wrappers import FixedAgents
+
+    env = sandbox.parallel_env(scenario="multi", robots=2)
+    _, reset_infos = env.reset(seed=0)  # TorchRL's info specs come from these
+    _, wrapped_infos = FixedAgents(env).reset(seed=0)  # SuperSuit merges these over the last
+    _, _, _, _, step_infos = env.step({a: np.zeros(2) for a in env.agents})
+    for agent in env.possible_agents:
+        assert reset_infos[agent].keys() == step_infos[agent].keys() >= set(OUTCOME_KEYS)
+        assert wrapped_infos[agent].keys() == step_infos[agent].keys() - set(OUTCOME_KEYS)
+
+
+@pytest.mark.parametrize("every_slot", [False, True])
+def test_the_fixed_agents_wrapper_passes_the_parallel_api_test(every_slot):
+    from sandbox.wrappers import FixedAgents
+
+    env = FixedAgents(sandbox.parallel_env(scenario="front_agents"), every_slot=every_slot)
+    parallel_api_test(env, num_cycles=300)

@@ -199,13 +199,15 @@ def finished_master():
     return env
 
 
-def test_actions_for_a_finished_agent_are_ignored_as_pettingzoo_does():
+@pytest.mark.parametrize(
+    "ignored",
+    [[1.0, 1.0], None, [NAN, 0.0], np.array([INF, NAN]), "ab", [1.0, 2.0, 3.0], {"x": 1}],
+)
+def test_an_action_for_a_finished_agent_is_ignored_whatever_it_holds(ignored):
     quiet, busy = finished_master(), finished_master()
     for _ in range(5):
         quiet.step({"sur_1": [0.5, 0.0]})
-        busy.step({"sur_0": [1.0, 1.0], "sur_1": [0.5, 0.0]})  # ignored: its jets stay off
-    busy.step({"sur_0": None, "sur_1": [0.5, 0.0]})  # the AEC API's action for a finished agent
-    quiet.step({"sur_1": [0.5, 0.0]})
+        busy.step({"sur_0": ignored, "sur_1": [0.5, 0.0]})  # its jets stay off
     assert np.array_equal(quiet.state(), busy.state())
-    with pytest.raises(ValueError, match="action of sur_0"):
-        busy.step({"sur_0": [NAN, 0.0], "sur_1": [0.5, 0.0]})  # still never silently wrong
+    with pytest.raises(ValueError, match="action of sur_1"):
+        busy.step({"sur_0": [0.0, 0.0], "sur_1": [NAN, 0.0]})  # a live agent's is still checked

@@ -49,6 +49,58 @@ def test_fixed_agents_keeps_every_slot_and_ends_each_robot_once():
         assert info["reached"] == ends[agent][0][0]
 
 
+def test_every_slot_mode_reports_every_robot_in_every_dict_until_the_end():
+    default = FixedAgents(sandbox.parallel_env(**MULTI))
+    every = FixedAgents(sandbox.parallel_env(**MULTI), every_slot=True)
+    controllers = [agents.make("fuzzy") for _ in range(4)]
+    obs, _ = default.reset(seed=2)
+    every.reset(seed=2)
+    ends = {}
+    while default.agents:
+        step = fuzzy_actions(controllers, obs)
+        obs, rewards, terms, truncs, infos = default.step(step)
+        _, all_rewards, all_terms, all_truncs, all_infos = every.step(step)
+        for result in (all_rewards, all_terms, all_truncs, all_infos):
+            assert list(result) == every.possible_agents
+        assert all_rewards == rewards and all_infos == infos  # only the ends differ
+        for agent in every.possible_agents:
+            if agent in terms:  # still running at this step: as the env reported it
+                assert (all_terms[agent], all_truncs[agent]) == (terms[agent], truncs[agent])
+                if terms[agent] or truncs[agent]:
+                    ends[agent] = terms[agent], truncs[agent]
+            else:  # finished before: its end again, with a zero reward
+                assert (all_terms[agent], all_truncs[agent]) == ends[agent]
+                assert all_rewards[agent] == 0.0
+    assert every.agents == [] and set(ends) == set(every.possible_agents)
+    assert {end for end in ends.values()} == {(True, False), (False, True)}
+
+
+def test_supersuit_concat_vec_envs_keeps_the_final_steps_outcomes():
+    """PettingZoo's SB3 tutorial recipe: SuperSuit clones the env with cloudpickle and merges
+    the next episode's reset infos over the final step's."""
+    import supersuit
+
+    env = FixedAgents(sandbox.parallel_env(**MULTI))
+    venv = supersuit.pettingzoo_env_to_vec_env_v1(env)
+    venv = supersuit.concat_vec_envs_v1(venv, 2, num_cpus=1, base_class="stable_baselines3")
+    assert venv.num_envs == 8
+    controllers = [agents.make("fuzzy") for _ in range(8)]
+    obs = venv.reset()
+    starts = obs.copy()
+    finals = []  # the slots' infos at the steps where their copy ended and restarted
+    ends = 0
+    for _ in range(701):  # one full 70 s episode and the first step of the next
+        actions = np.stack([c.act(o) for c, o in zip(controllers, obs, strict=True)])
+        obs, rewards, dones, infos = venv.step(actions)
+        assert np.isfinite(rewards).all()
+        ends += dones.sum()
+        finals += [info for info in infos if "terminal_observation" in info]
+    assert not np.array_equal(starts[:4], starts[4:])  # the two copies play different layouts
+    assert len(finals) == ends == 8  # each robot ended once, so each copy ended once
+    assert all(info["time_s"] > 0 for info in finals)  # not the next episode's 0.0
+    assert any(info["reached"] for info in finals)
+
+
 def test_supersuit_vectorises_the_fixed_agents_wrapper():
     import supersuit
 
