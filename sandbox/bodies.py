@@ -14,10 +14,11 @@ same bits. ``step`` locks the space as ``Space.step`` does, and leaves to ``Spac
 whatever pymunk has queued, before or after. The arrays are sized for the bodies at
 construction: adding or removing one afterwards is refused.
 
-``pymunk.batch`` is marked experimental and the cffi module is pymunk's own, so pymunk's minor
-version is pinned in ``pyproject.toml``, and ``BodyStates`` checks at construction that the
-body order, the record layouts and the writes are what it relies on, failing loudly if a
-pymunk upgrade changed them.
+``pymunk.batch`` is marked experimental and the cffi module is pymunk's own, so ``BodyStates``
+checks at construction that the body order, the record layouts and the writes are what it
+relies on, failing loudly if a pymunk upgrade changed them. It needs ``get_body_layout``,
+which ``pymunk.batch`` has from pymunk 7.4 on: ``AVAILABLE`` says whether this pymunk has it
+(``sandbox.world`` runs the Python path where it does not).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ Fields = batch.BodyFields
 STATE = Fields.POSITION | Fields.ANGLE | Fields.VELOCITY | Fields.ANGULAR_VELOCITY
 FORCES = Fields.FORCE | Fields.TORQUE
 SPARE_SLOTS = 8  # floats past the last record (see BodyStates.__init__)
+AVAILABLE = hasattr(batch, "get_body_layout")  # pymunk >= 7.4
 
 
 class BodyStates:
@@ -94,7 +96,7 @@ class BodyStates:
             raise RuntimeError(
                 f"pymunk {pymunk.version}: pymunk.batch changed its body order, its record layout "
                 "or where it writes, or the space lets bodies sleep; "
-                "pin the pymunk version in pyproject.toml or update sandbox/bodies.py"
+                "run forcing='python' or update sandbox/bodies.py"
             )
 
     def _writes(self, body: pymunk.Body) -> bool:

@@ -11,20 +11,23 @@ measured with compiled kernels (``sandbox.raycast``).
 robots' forces in one kernel, writes them back in one call and steps Chipmunk, each straight
 through pymunk's C layer (``sandbox.bodies``): a fixed cost of a few microseconds per sub-step.
 ``"python"`` does the same robot by robot through pymunk's Python API, about 2.5 us a robot:
-the reference the tests compare against. Both give the same bits.
+the reference the tests compare against. Both give the same bits. A pymunk older than 7.4 has
+no ``pymunk.batch.get_body_layout``; there ``"batched"`` runs the Python path (``forcing``
+then reads ``"python"``), with a warning once.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Sequence
+from importlib import metadata
 from typing import TYPE_CHECKING
 
 import numpy as np
 import pymunk
 
-from sandbox import raycast
-from sandbox.bodies import BodyStates
+from sandbox import bodies, raycast
 from sandbox.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y, Hydrodynamics, forcing_all
 from sandbox.motion import Script
 from sandbox.params import RobotParams, SonarParams
@@ -102,6 +105,13 @@ class World:
     ):
         if forcing not in FORCING:
             raise ValueError(f"forcing={forcing!r} must be one of {FORCING}")
+        if forcing == "batched" and not bodies.AVAILABLE:
+            warnings.warn(
+                f"pymunk {metadata.version('pymunk')} has no pymunk.batch.get_body_layout (7.4+): "
+                "forcing='batched' runs the Python path, with the same results, slower",
+                stacklevel=2,
+            )
+            forcing = "python"
         self.forcing = forcing
         self.spec = spec
         self.robot = robot
@@ -140,8 +150,9 @@ class World:
         for k, mount in enumerate(sensors, start=1):
             stream = np.random.SeedSequence(seed, spawn_key=(k,))
             self.sensors.append(mount.build(robot, np.random.default_rng(stream)))
-        self._states = BodyStates(self.space, self.bodies + self.movers)
-        self._columns = self._states.columns[STATE_COLUMNS]
+        if forcing == "batched":
+            self._states = bodies.BodyStates(self.space, self.bodies + self.movers)
+            self._columns = self._states.columns[STATE_COLUMNS]
         self._sync()
 
     # -- construction ---------------------------------------------------------------------

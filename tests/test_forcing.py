@@ -1,13 +1,23 @@
-"""The batched forcing against the Python reference, bit for bit, and pymunk.batch's I/O."""
+"""The batched forcing against the Python reference, bit for bit, and pymunk.batch's I/O.
+
+On a pymunk without ``pymunk.batch.get_body_layout`` (before 7.4) the batched path does not
+exist: its tests are skipped, and the fallback to the Python path is tested instead.
+"""
+
+from importlib import metadata
 
 import numpy as np
 import pymunk
 import pytest
 
 from benchmarks.world_step import build
-from sandbox import hydro
+from sandbox import bodies, hydro
 from sandbox.bodies import BodyStates
 from sandbox.params import robot_params
+
+needs_batch = pytest.mark.skipif(
+    not bodies.AVAILABLE, reason=f"pymunk {pymunk.version} has no pymunk.batch.get_body_layout"
+)
 
 
 @pytest.mark.parametrize(
@@ -46,6 +56,7 @@ def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
         assert energy[i] == power * model.dt
 
 
+@needs_batch
 @pytest.mark.parametrize("n_robots, n_obstacles", [(1, 30), (4, 30), (16, 0), (9, 200)])
 def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacles):
     # Robots that circle among obstacles and touch each other: contacts act on top of the
@@ -68,7 +79,7 @@ def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacle
 
 
 def test_batched_is_the_default_and_bad_values_are_refused():
-    assert build(1, 0).forcing == "batched"
+    assert build(1, 0).forcing == ("batched" if bodies.AVAILABLE else "python")
     with pytest.raises(ValueError, match="forcing='auto' must be one of"):
         build(1, 0, forcing="auto")
 
@@ -79,6 +90,7 @@ def test_a_wrong_number_of_commands_is_refused():
         world.step([0.1] * 3, [0.0] * 3)
 
 
+@needs_batch
 def test_body_states_read_and_write_what_pymunk_holds():
     space = pymunk.Space()
     bodies = []
@@ -109,6 +121,7 @@ def test_body_states_read_and_write_what_pymunk_holds():
     assert tuple(mover.velocity) == (0.4, 0.0)  # kinematic: zero force, and none would act
 
 
+@needs_batch
 def test_body_states_step_is_space_step_and_leaves_pymunks_queues_to_it():
     def world() -> tuple[pymunk.Space, pymunk.Body, BodyStates]:
         space = pymunk.Space()
@@ -131,6 +144,7 @@ def test_body_states_step_is_space_step_and_leaves_pymunks_queues_to_it():
         states.read()  # its arrays are sized for one body: Chipmunk would write past them
 
 
+@needs_batch
 @pytest.mark.parametrize("fast", [True, False])
 def test_what_a_contact_callback_changes_is_done_as_space_step_does_it(fast):
     space = pymunk.Space()
@@ -155,6 +169,7 @@ def test_what_a_contact_callback_changes_is_done_as_space_step_does_it(fast):
     assert not space._removed_shapes  # released by the next step, as Space.step does
 
 
+@needs_batch
 def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():
     space = pymunk.Space()
     a, b = pymunk.Body(1, 1), pymunk.Body(1, 1)
@@ -163,9 +178,19 @@ def test_body_states_refuse_a_space_whose_order_they_cannot_rely_on():
         BodyStates(space, [b, a])
 
 
-def test_pymunk_is_pinned_to_the_minor_version_batch_was_checked_with():
-    major, minor = (int(v) for v in pymunk.version.split(".")[:2])
-    assert (major, minor) == (7, 4)
+def test_batched_forcing_runs_on_the_pymunk_versions_it_was_checked_with():
+    version = tuple(int(v) for v in metadata.version("pymunk").split(".")[:2])
+    assert (7, 1) <= version < (7, 5)  # as pyproject.toml pins it
+    assert (version >= (7, 4)) == bodies.AVAILABLE
+
+
+@pytest.mark.skipif(bodies.AVAILABLE, reason="this pymunk has pymunk.batch.get_body_layout")
+def test_without_the_batch_api_batched_forcing_falls_back_to_the_python_path():
+    with pytest.warns(UserWarning, match="runs the Python path"):
+        world = build(4, 30)
+    assert world.forcing == "python"
+    world.step([0.1] * 4, [0.0] * 4)
+    assert world.time_s > 0
 
 
 def test_env_forcing_is_selectable_and_gives_the_same_episode():
@@ -175,7 +200,7 @@ def test_env_forcing_is_selectable_and_gives_the_same_episode():
     runs = []
     for forcing in ("batched", "python"):
         env = sandbox.parallel_env(scenario="multi", robots=4, forcing=forcing, max_time_s=3.0)
-        assert env.world.forcing == forcing
+        assert env.world.forcing == (forcing if bodies.AVAILABLE else "python")
         obs, _ = env.reset(seed=5)
         trace = [np.stack(list(obs.values()))]
         while env.agents:

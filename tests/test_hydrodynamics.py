@@ -7,6 +7,7 @@ import sys
 import numpy as np
 import pytest
 
+from sandbox import bodies
 from sandbox.params import robot_params
 from tests import worlds
 from tests.worlds import lone_robot
@@ -14,7 +15,10 @@ from tests.worlds import lone_robot
 
 @pytest.fixture(autouse=True, params=["batched", "python"])
 def forcing(request, monkeypatch):
-    """Every test here runs on both paths: ``lone_robot`` builds its world with each."""
+    """Every test here runs on both paths: ``lone_robot`` builds its world with each (the
+    batched one where pymunk has its API)."""
+    if request.param == "batched" and not bodies.AVAILABLE:
+        pytest.skip("this pymunk has no pymunk.batch.get_body_layout (pymunk >= 7.4)")
     here = sys.modules[__name__]
     monkeypatch.setattr(
         here, "lone_robot", functools.partial(worlds.lone_robot, forcing=request.param)
