@@ -119,3 +119,18 @@ def test_the_copy_of_a_wrapped_env_keeps_the_wrappers_state():
     assert twin.every_slot and twin.agents == original.agents
     for k in range(40, 80):
         assert_same_step(original.step(actions(original, k)), twin.step(actions(twin, k)))
+
+
+def test_the_aec_form_copies_mid_cycle_and_steps_on_alike():
+    original = sandbox.env(scenario="multi", robots=2)
+    original.reset(seed=1)
+    for _ in range(7):  # three full cycles and half of the fourth
+        original.step(np.array([0.5, 0.1], np.float32))
+    twin = copy.deepcopy(original)
+    assert twin.agent_selection == original.agent_selection
+    for _ in range(20):
+        action = np.array([0.5, -0.1], np.float32)
+        original.step(action)
+        twin.step(action)
+        assert twin.agent_selection == original.agent_selection
+        np.testing.assert_array_equal(twin.state(), original.state())
