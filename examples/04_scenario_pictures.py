@@ -1,7 +1,7 @@
 """Render every scenario (each conf/scenario/*.yaml) 15 s into an episode of the fuzzy planner:
-the README's pictures.
+the pictures of the README and the docs.
 
-Writes ``results/readme/scenario_<name>.png`` (or into the folder given as argument).
+Writes ``docs/figures/scenario_<name>.png`` (or into the folder given as argument).
 """
 
 import sys
@@ -15,7 +15,7 @@ import sandbox
 from agents.base import act_all
 from sandbox.params import config_names
 
-out = Path(sys.argv[1] if len(sys.argv) > 1 else "results/readme")
+out = Path(sys.argv[1] if len(sys.argv) > 1 else "docs/figures")
 out.mkdir(parents=True, exist_ok=True)
 for name in config_names("scenario"):  # every conf/scenario/*.yaml, as configured
     env = sandbox.parallel_env(scenario=name, render_mode="rgb_array", render_size=(480, 384))
