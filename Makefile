@@ -1,6 +1,7 @@
 # Two entry points on a fresh machine with Python 3.11 and pip:
 #   make sweep   creates .venv, installs the project, runs the default study
-#   make test    creates .venv, installs the dev, rl and orca extras, runs the whole test suite
+#   make test    creates .venv, installs the dev, docs, rl and orca extras, runs the whole test
+#                suite and builds the docs site
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
@@ -8,8 +9,9 @@ STAMP  := $(VENV)/.installed
 DEV_STAMP := $(VENV)/.installed-dev
 export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
+export NO_MKDOCS_2_WARNING ?= 1
 
-.PHONY: sweep test lint bench readme readme-rl install install-dev clean
+.PHONY: sweep test lint bench readme readme-rl docs docs-serve install install-dev clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -27,7 +29,7 @@ $(STAMP): pyproject.toml | $(PY)
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
-	$(PY) -m pip install --quiet -e ".[dev,rl,orca]"  # rl: torch pinned (see pyproject.toml)
+	$(PY) -m pip install --quiet -e ".[dev,docs,rl,orca]"  # rl: torch pinned (see pyproject.toml)
 	$(PY) -m compileall -q $(PACKAGES)
 	$(PY) -m sandbox.warmup
 	touch $@ $(STAMP)
@@ -41,6 +43,7 @@ sweep: $(STAMP)
 test: $(DEV_STAMP)
 	$(PY) -m ruff check .
 	$(PY) -m ruff format --check .
+	$(PY) -m mkdocs build --strict --quiet
 	$(PY) -m pytest -q -n 2 $(ARGS)
 
 lint: $(DEV_STAMP)
@@ -59,40 +62,50 @@ bench: $(DEV_STAMP)
 	$(PY) benchmarks/fuzzy_speed.py
 	$(PY) benchmarks/train_step.py
 
-# The tables and figures the README shows, regenerated from real runs.
+# The tables and figures the README and the docs show, regenerated from real runs.
+FIGURES := docs/figures
 readme: $(STAMP)
+	mkdir -p $(FIGURES)
 	$(PY) -m experiments.sweep obstacles=20,30
-	cp results/latest/comparison.md results/readme/sweep_comparison.md
-	cp results/latest/figures/sweep_obstacles.png results/readme/
+	cp results/latest/comparison.md $(FIGURES)/sweep_comparison.md
+	cp results/latest/figures/sweep_obstacles.png $(FIGURES)/
 	$(PY) -m experiments.reproduce
-	cp results/latest/report.md results/readme/reproduction_report.md
-	cp results/latest/claims.csv results/readme/reproduction_claims.csv
-	cp results/latest/ablation/figures/trajectories_front_reading_paper.png results/readme/trajectories_front.png
-	cp results/latest/ablation/figures/trajectories_side_reading_paper.png results/readme/trajectories_side.png
-	cp results/latest/figures/path_time.png results/readme/
+	cp results/latest/report.md $(FIGURES)/reproduction_report.md
+	cp results/latest/claims.csv $(FIGURES)/reproduction_claims.csv
+	cp results/latest/ablation/figures/trajectories_front_reading_paper.png $(FIGURES)/trajectories_front.png
+	cp results/latest/ablation/figures/trajectories_side_reading_paper.png $(FIGURES)/trajectories_side.png
+	cp results/latest/figures/path_time.png $(FIGURES)/
 	$(PY) -m experiments.sweep experiment=speeds
-	cp results/latest/verdict.txt results/readme/speeds_verdict.txt
-	cp results/latest/figures/sweep_obstacle_speed.png results/readme/
-	$(PY) examples/04_scenario_pictures.py results/readme
-	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
+	cp results/latest/verdict.txt $(FIGURES)/speeds_verdict.txt
+	cp results/latest/figures/sweep_obstacle_speed.png $(FIGURES)/
+	$(PY) examples/04_scenario_pictures.py $(FIGURES)
+	$(PY) -m agents.fuzzy --plot $(FIGURES)/fuzzy_surfaces.png
 	$(MAKE) readme-rl
 
-# The Training with RL section: the 2 M agent-step run, then the 30-seed comparisons on multi.
+# The learning page's tables: the 2 M agent-step run, then the 30-seed comparisons on multi.
 RL_RUN := results/readme/ppo_multi4
 readme-rl: $(DEV_STAMP)
 	$(PY) -m experiments.train steps=2000000 n_procs=2 log_every=65536
-	mkdir -p $(RL_RUN)
+	mkdir -p $(RL_RUN) $(FIGURES)
 	cd results/train/latest && cp policy.zip vecnormalize.pkl checkpoint.json config.yaml \
 		train.log curve.csv curve.png $(CURDIR)/$(RL_RUN)/
 	$(PY) -m experiments.sweep scenario=multi robots=4 agent=fuzzy,basic,learned,orca,random \
 		checkpoint=$(RL_RUN) name=rl_multi4
 	$(PY) -m experiments.rate_difference results/latest
 	cd results/latest && for f in summary comparison rate_difference; do \
-		cp $$f.md $(CURDIR)/results/readme/rl_multi4_$$f.md; done
+		cp $$f.md $(CURDIR)/$(FIGURES)/rl_multi4_$$f.md; done
 	$(PY) -m experiments.sweep scenario=multi robots=8 agent=fuzzy,basic,orca name=rl_multi8
 	$(PY) -m experiments.rate_difference results/latest
 	cd results/latest && for f in summary comparison rate_difference; do \
-		cp $$f.md $(CURDIR)/results/readme/rl_multi8_$$f.md; done
+		cp $$f.md $(CURDIR)/$(FIGURES)/rl_multi8_$$f.md; done
+
+# The docs site (the docs extra, installed by install-dev): built strict, so that a broken link
+# or API reference fails.
+docs: $(DEV_STAMP)
+	$(PY) -m mkdocs build --strict
+
+docs-serve: $(DEV_STAMP)
+	$(PY) -m mkdocs serve
 
 clean:
 	rm -rf $(VENV) build *.egg-info

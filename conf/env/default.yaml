@@ -21,7 +21,7 @@ reward:                          # for learning agents; the paper's controllers 
   time_per_s: -0.1               # per second of episode time
   in_contact_per_s: 0.0          # per second spent touching anything (clearance under
                                  # collision_slop_m), so pushing through costs as long as it
-                                 # lasts; 0 switches it off (README, Training with RL)
+                                 # lasts; 0 switches it off (docs/learning.md)
   clearance_per_s: 0.0           # per second, times (1 - clearance / clearance_margin_m) inside
                                  # the margin: 0 switches this shaping off
   clearance_margin_m: 0.1        # gap below which the clearance term counts (m)
