@@ -59,6 +59,8 @@ plugins:
           paths: [.]
           options:
             docstring_style: google
+            docstring_options:
+              returns_named_value: false
             show_source: false
             show_root_heading: true
             show_root_full_path: true

@@ -15,7 +15,23 @@ from sandbox.params import ConfigError, load_yaml
 
 
 def config(name: str, **params: Any) -> dict[str, Any]:
-    """The agent's config from ``conf/agent/<name>.yaml`` with ``params`` merged in."""
+    """The agent's config from ``conf/agent/<name>.yaml`` with ``params`` merged in.
+
+    Read as Hydra would compose it (``sandbox.params.load_yaml``), so the Python API and the
+    entry points build the same controller.
+
+    Args:
+        name: a file of ``conf/agent/`` without its extension.
+        **params: overrides; a dict merges into the key's dict (``pilot={...}``), anything
+            else replaces the key.
+
+    Returns:
+        The config, with its ``_target_`` class and keyword arguments.
+
+    Raises:
+        ConfigError: when ``conf/agent/<name>.yaml`` does not exist or cannot be loaded
+            without Hydra.
+    """
     cfg = load_yaml("agent", name)
     for key, value in params.items():
         if isinstance(value, dict) and isinstance(cfg.get(key), dict):
@@ -26,8 +42,22 @@ def config(name: str, **params: Any) -> dict[str, Any]:
 
 
 def instantiate(cfg: dict[str, Any]) -> Any:
-    """Build a controller from an agent config (``_target_`` and its keyword arguments); the
-    ``label`` key names the agent in results and is not passed on."""
+    """Build a controller from an agent config (``_target_`` and its keyword arguments).
+
+    This is how every entry point builds its controllers, so a class from outside the project
+    plugs in by its import path (``{"_target_": "my_pkg.MyController"}``).
+
+    Args:
+        cfg: the config; its ``label`` key names the agent in results and is not passed on.
+
+    Returns:
+        The controller, an object with ``reset(seed)`` and ``act(observation)``.
+
+    Raises:
+        ConfigError: in one line, when ``_target_`` is missing, cannot be built (the
+            controller's own error, or the last line of the cause), or has no ``reset`` or
+            ``act``.
+    """
     from hydra.errors import InstantiationException
     from hydra.utils import instantiate as hydra_instantiate
 
@@ -53,7 +83,24 @@ def instantiate(cfg: dict[str, Any]) -> Any:
 
 
 def make(name: str, **params: Any) -> Any:
-    """A controller by agent name (``fuzzy``, ``basic``, ``apf``, ``random``, ...)."""
+    """A controller by agent name, with keyword overrides of its config.
+
+    >>> import agents
+    >>> controller = agents.make("fuzzy", table="printed")
+    >>> controller.reset(seed=0)
+
+    Args:
+        name: ``fuzzy``, ``basic``, ``apf``, ``random``, ``orca`` or any other file of
+            ``conf/agent/`` that needs no command-line value (``learned`` needs
+            ``checkpoint=``).
+        **params: overrides of the config's keys (see ``config``).
+
+    Returns:
+        The controller for one robot.
+
+    Raises:
+        ConfigError: for an unknown name or a bad value, in one line.
+    """
     return instantiate(config(name, **params))
 
 

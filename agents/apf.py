@@ -19,7 +19,22 @@ from sandbox.params import sonar_from
 
 
 class PotentialFieldController(GuidanceController):
-    """Reactive potential-field navigation on the four sonar beams."""
+    """Reactive potential-field navigation on the four sonar beams.
+
+    A pull of ``attraction`` towards the target and, from each echo nearer than
+    ``influence_m``, a push of ``repulsion (1/d - 1/d0) / d^2`` away along its beam; the pilot
+    turns towards the sum and flies ``cruise_speed`` times how much of it points forward.
+
+    Args:
+        pilot: the pilot's gains (``conf/pilot/default.yaml``).
+        attraction: weight of the pull towards the target.
+        repulsion: weight k of each echo's push.
+        influence_m: distance d0 (m) inside which an echo pushes.
+        cruise_speed: flying speed, a fraction of top speed.
+        robot: the robot the pilot is tuned on (a config name or a dict of overrides).
+        sonar: the sonar whose beams give the push directions; it must have four beams.
+        ignore_beyond_target: read an echo farther than the target as no echo.
+    """
 
     def __init__(
         self,

@@ -32,7 +32,15 @@ class Controller:
 
 
 def act_all(controllers: Sequence, observations: np.ndarray) -> np.ndarray:
-    """Actions for every robot, batching the robots whose controllers share a class."""
+    """Actions for every robot, batching the robots whose controllers share a class.
+
+    Args:
+        controllers: one controller per robot.
+        observations: the robots' observations, one row each, in the same order.
+
+    Returns:
+        The actions, float32 of shape (len(controllers), 2).
+    """
     actions = np.zeros((len(controllers), 2), dtype=np.float32)
     groups: dict[type, list[int]] = {}
     for i, c in enumerate(controllers):

@@ -1,6 +1,6 @@
 """The paper's "basic control method": a crisp switch between going and avoiding.
 
-The paper compares against a basic method it does not define (PAPER_NOTES). This stand-in uses
+The paper compares against a basic method it does not define (docs/paper.md). This stand-in uses
 the paper's own safety distances as thresholds on the sonar readings: ahead (beams L2, R1)
 D = R + R_r of Eq. 13, beside (beams L1, R2) D = R (1 - cos theta) + R_r of Eq. 14, each plus
 the distance run in one 100 ms read interval (``guidance.safety_distances_m``; with the bare
@@ -35,7 +35,26 @@ AVOID_REFERENCES = ("heading", "target")
 
 
 class BasicController(GuidanceController):
-    """Go to the target; inside a safety distance, turn away by a fixed angle, slower."""
+    """Go to the target; inside a safety distance, turn away by a fixed angle, slower.
+
+    The stand-in for the paper's undefined basic method (see the module docstring).
+
+    Args:
+        pilot: the pilot's gains (``conf/pilot/default.yaml``).
+        turning_radius_m: R at top speed (Eq. 13-14).
+        side_turn_deg: theta of Eq. 14, the turn assumed for an obstacle beside.
+        lag_m: distance run in one read interval, added to both safety distances.
+        avoid_turn_deg: how far to turn away while avoiding (deg).
+        avoid_speed: speed while avoiding, a fraction of top speed.
+        cruise_speed: speed while heading for the target, a fraction of top speed.
+        avoid_reference: what ``avoid_turn_deg`` is measured from: ``heading`` or ``target``.
+        robot: the robot the pilot is tuned on (a config name or a dict of overrides).
+        sonar: the sonar whose range means "no echo"; it must have four beams.
+        ignore_beyond_target: read an echo farther than the target as no echo.
+
+    Raises:
+        ConfigError: for an unknown ``avoid_reference`` or a sonar of other than four beams.
+    """
 
     def __init__(
         self,

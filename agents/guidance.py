@@ -42,6 +42,15 @@ class GuidanceController(Controller):
     target, so a robot standing on the target does not touch it. A wall behind the target is
     then not in the way; without this, a robot whose target lies 4.5 cm from a wall, as in the
     paper's tank, is turned away from it and never arrives.
+
+    Args:
+        pilot: the pilot's gains (``conf/pilot/default.yaml``).
+        robot: the robot model (a config name, a dict of overrides, or a composed config).
+        sonar: the sonar model; it must have four beams.
+        ignore_beyond_target: read an echo farther than the target as no echo.
+
+    Raises:
+        ConfigError: for a bad robot or sonar value, or a sonar of other than four beams.
     """
 
     def __init__(

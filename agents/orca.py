@@ -29,7 +29,27 @@ from sandbox.params import ConfigError, sonar_from
 
 
 class OrcaController(GuidanceController):
-    """ORCA velocities from the env's scene, flown by the pilot (see the module docstring)."""
+    """ORCA velocities from the env's scene, flown by the pilot (see the module docstring).
+
+    Privileged: it reads every robot's and mover's true position and velocity from
+    ``env.scene()``, which the entry points hand it with ``attach``.
+
+    Args:
+        pilot: the pilot's gains (``conf/pilot/default.yaml``).
+        time_horizon_s: RVO2's time horizon for other agents (s).
+        obstacle_time_horizon_s: RVO2's time horizon for obstacles (s).
+        neighbor_distance_m: how far RVO2 looks for other agents (m).
+        max_neighbors: how many other agents RVO2 considers.
+        margin_m: added to the hull radius for RVO2 (m).
+        echo_size_m: side of the square obstacle each sonar echo becomes (m).
+        cruise_speed: preferred speed towards the target, a fraction of top speed.
+        robot: the robot the pilot is tuned on (a config name or a dict of overrides).
+        sonar: the sonar whose echoes become obstacles; it must have four beams.
+        ignore_beyond_target: read an echo farther than the target as no echo.
+
+    Raises:
+        ConfigError: when the ``orca`` extra (``pyrvo``) is not installed.
+    """
 
     def __init__(
         self,

@@ -8,7 +8,15 @@ from agents.base import Controller
 
 
 class RandomController(Controller):
-    """Uniform random actions in [-1, 1]^2, redrawn every ``hold_steps`` steps."""
+    """Uniform random actions in [-1, 1]^2, redrawn every ``hold_steps`` steps: the floor any
+    controller should beat.
+
+    Args:
+        hold_steps: control steps each action is held for (at least 1).
+
+    Raises:
+        ValueError: when ``hold_steps`` is below 1.
+    """
 
     def __init__(self, hold_steps: int = 1):
         if hold_steps < 1:

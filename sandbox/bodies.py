@@ -1,17 +1,17 @@
 """Every body's state in one call, every robot's force back in one call, and the space's step.
 
-Reading ``body.velocity`` and friends one body at a time costs about a microsecond per
-property; ``pymunk.batch`` copies the fields of every body of the space into one buffer, and
-back, in the space's own body order: the dynamic and kinematic bodies in the order they were
-added, then the static body (which takes the zero force it is given).
+Reading ``body.velocity`` and friends one body at a time pays Python's overhead per property;
+``pymunk.batch`` copies the fields of every body of the space into one buffer, and back, in the
+space's own body order: the dynamic and kinematic bodies in the order they were added, then the
+static body (which takes the zero force it is given).
 
 A sub-step makes three such calls, and the Python around them is most of their cost: each
-``pymunk.batch`` call builds a C struct and looks up a function pointer (about 1 us), and
-``Space.step`` runs its queues of deferred changes and post-step callbacks (about 2 us) that a
-``World`` never fills. ``BodyStates`` therefore builds the structs once and calls the same
-Chipmunk functions through pymunk's own cffi module: the same C calls on the same data, so the
-same bits. ``step`` locks the space as ``Space.step`` does, and leaves to ``Space.step``
-whatever pymunk has queued, before or after. The arrays are sized for the bodies at
+``pymunk.batch`` call builds a C struct and looks up a function pointer, and ``Space.step``
+runs its queues of deferred changes and post-step callbacks, which a ``World`` never fills.
+``BodyStates`` therefore builds the structs once and calls the same Chipmunk functions
+through pymunk's own cffi module: the same C calls on the same data, so the same bits.
+``step`` locks the space as ``Space.step`` does, and leaves to ``Space.step`` whatever pymunk
+has queued, before or after. The arrays are sized for the bodies at
 construction: adding or removing one afterwards is refused.
 
 ``pymunk.batch`` is marked experimental and the cffi module is pymunk's own, so pymunk's minor

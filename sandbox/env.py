@@ -282,7 +282,16 @@ class SURParallelEnv(ParallelEnv):
                 )
 
     def reset(self, seed: int | None = None, options: dict | None = None):
-        """A new episode; with ``seed`` it is the same episode, to the last bit, every time."""
+        """A new episode; with ``seed`` it is the same episode, to the last bit, every time.
+
+        Args:
+            seed: seeds the episode's layout, jitter and sonar noise; ``None`` continues the
+                env's random stream.
+            options: accepted for the PettingZoo API; unused.
+
+        Returns:
+            tuple[dict, dict]: ``(observations, infos)``, keyed by agent.
+        """
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         self.world = self._make_world(self.np_random)
@@ -304,8 +313,20 @@ class SURParallelEnv(ParallelEnv):
     def step(self, actions: dict[str, Any]):
         """Advance one control period; finished robots leave ``agents`` (see Episode End).
 
-        Every live agent needs an action; see "Input contract" in the class docstring for what
-        is accepted and what raises."""
+        Args:
+            actions: an action for every live agent; see "Input contract" in the class
+                docstring for what is accepted.
+
+        Returns:
+            tuple[dict, dict, dict, dict, dict]: ``(observations, rewards, terminations,
+                truncations, infos)``, keyed by the agents that were live at this step.
+
+        Raises:
+            ValueError: for a malformed action, an unknown agent, or a live agent without an
+                action.
+            gymnasium.error.ResetNeeded: before the first ``reset`` or once every agent has
+                finished.
+        """
         if not self._has_reset:
             raise ResetNeeded("step() before reset(): call reset() first")
         if not self.agents:

@@ -3,8 +3,8 @@
 The world hands these kernels flat arrays, circles as rows (x, y, r, owner) and segments as
 rows (ax, ay, bx, by), so one call serves every robot of a step. ``owner`` is the index of the
 robot a circle belongs to (-1 for obstacles); a robot's rays and clearance skip its own hull.
-Casting from Python one ``segment_query_first`` at a time costs about 100 us per robot per step;
-these kernels take a few microseconds. The tests check them against pymunk's own queries.
+One call casts every ray of every robot, instead of one ``segment_query_first`` from Python
+per ray. The tests check them against pymunk's own queries.
 """
 
 from __future__ import annotations

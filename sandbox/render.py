@@ -151,7 +151,7 @@ class Renderer:
         self._draw_robots(world, centres, colours)
         text = f"t = {world.time_s:.1f} s" + (f"   {caption}" if caption else "")
         surface.blit(self._font.render(text, True, TEXT), (MARGIN_PX, (HEADER_PX - FONT_PX) // 2))
-        # One copy of the RGB bytes: five times faster than surfarray.array3d plus a transpose.
+        # One copy of the RGB bytes, where surfarray.array3d would need a second for its transpose.
         rgb = bytearray(self._pg.image.tobytes(surface, "RGB"))
         return np.frombuffer(rgb, np.uint8).reshape(self.height_px, self.width_px, 3)
 

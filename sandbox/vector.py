@@ -132,8 +132,19 @@ class _Remote:
 
 
 class SURVecEnv(VecEnv):
-    """``n_envs`` worlds of ``sandbox.parallel_env(**config)``, one slot per robot (module
-    docstring); ``n_procs`` worker processes, or this process when 1."""
+    """``n_envs`` worlds of ``sandbox.parallel_env(**config)``, one slot per robot (see the
+    module docstring for what each slot reports).
+
+    Args:
+        n_envs: the number of copies (worlds).
+        n_procs: worker processes that step the copies at the same time; 1 steps them in this
+            process. The slots and seeds are the same either way.
+        **config: the env's keyword arguments, the same for every copy.
+
+    Raises:
+        ConfigError: for a count that is not a whole number >= 1, ``n_procs > n_envs``, or a
+            bad value of ``config``.
+    """
 
     def __init__(self, n_envs: int, n_procs: int = 1, **config: Any):
         for key, value in (("n_envs", n_envs), ("n_procs", n_procs)):

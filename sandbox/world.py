@@ -9,9 +9,9 @@ measured with compiled kernels (``sandbox.raycast``).
 
 ``forcing="batched"`` (the default) reads every body's state in one call, computes all
 robots' forces in one kernel, writes them back in one call and steps Chipmunk, each straight
-through pymunk's C layer (``sandbox.bodies``): a fixed cost of a few microseconds per sub-step.
-``"python"`` does the same robot by robot through pymunk's Python API, about 2.5 us a robot:
-the reference the tests compare against. Both give the same bits.
+through pymunk's C layer (``sandbox.bodies``), so its cost per sub-step hardly grows with the
+number of robots. ``"python"`` does the same robot by robot through pymunk's Python API: the
+reference the tests compare against. Both give the same bits.
 """
 
 from __future__ import annotations

@@ -36,9 +36,42 @@ SIDE_BEAMS = (0, 3)  # L1 and R2 among the readings L1, L2, R1, R2
 
 
 class FuzzyController(GuidanceController):
-    """d_left = min(L1, L2), d_right = min(R1, R2) and alpha through the Mamdani rule base give
-    a heading change theta and a motion step S_a; the pilot flies theta at the speed that
-    ``speed_mode`` makes of S_a (a fraction of top speed, at most ``cruise_speed``)."""
+    """The paper's Mamdani planner (Sec. 3.1) for one robot.
+
+    d_left = min(L1, L2), d_right = min(R1, R2) and the target bearing alpha go through the rule
+    base and give a heading change theta and a motion step S_a; the pilot flies theta at the
+    speed that ``speed_mode`` makes of S_a (a fraction of top speed, at most ``cruise_speed``).
+    The options are the readings of the paper's ambiguous passages (``docs/paper.md``); their
+    defaults are ``reading=paper``'s, so ``agents.make("fuzzy")`` is the planner a sweep runs.
+
+    Args:
+        pilot: the pilot's gains (``conf/pilot/default.yaml``).
+        table: rule table of ``conf/fuzzy/rules.yaml``: ``graded``, ``amended``, ``mirrored``
+            or ``printed``.
+        combine: ``nearest_side`` (the nearer side's table fires) or ``all_rules`` (one
+            18-rule system).
+        vz: how to read the printed "VZ": ``VS`` or ``stop``.
+        tie: which table fires on equal readings: ``target`` (the side away from the target)
+            or ``left``.
+        inference: ``exact`` (compiled Mamdani) or ``table`` (the precomputed response table).
+        speed_mode: how S_a becomes a speed: ``normalised``, ``proportional`` or ``constant``.
+        cruise_speed: top of the speed range, a fraction of top speed in (0, 1].
+        side_gate_m: how far the +-90 deg beams count: ``"eq14"`` (Eq. 14's side safety
+            distance), ``None`` (the sonar's range) or a distance (m).
+        turning_radius_m: R at top speed (Eq. 13-14), for ``side_gate_m="eq14"``.
+        side_turn_deg: theta of Eq. 14, for ``side_gate_m="eq14"``.
+        lag_m: distance run in one read interval, added to Eq. 14's distance.
+        replan_step_m: with ``speed_mode="constant"``, hold each decision for S_a times this
+            many metres; ``None`` decides at every read.
+        control_period_s: the env's control period (s), to integrate motion between decisions.
+        robot: the robot the pilot is tuned on (a config name or a dict of overrides).
+        sonar: the sonar whose range means "no echo"; it must have four beams.
+        ignore_beyond_target: read an echo farther than the target as no echo.
+
+    Raises:
+        ConfigError: for an unknown option, a value out of its range, or a sonar of other than
+            four beams.
+    """
 
     def __init__(
         self,

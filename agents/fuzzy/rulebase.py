@@ -14,7 +14,7 @@ Three choices select a rule base (see the YAML for the tables themselves):
   the two readings are equal (both sides clear, a symmetric corridor, a head-on obstacle):
   ``target`` (default) reads the obstacle as lying on the side away from the target, so the
   choice mirrors with the target and the planner is mirror-symmetric; at alpha = 0 exactly, and
-  always with ``left`` (the earlier rule), the left table fires, so with the amended and graded
+  always with ``left``, the left table fires, so with the amended and graded
   tables a head-on obstacle turns the robot right (starboard).
   ``all_rules`` is one system of 18 rules on (d_left, d_right, alpha), each table reading its
   own side's distance.

@@ -215,8 +215,8 @@ class ResponseTable:
 
     @functools.cached_property
     def _scipy_interpolators(self) -> list[tuple[RegularGridInterpolator, RegularGridInterpolator]]:
-        # Imported here: scipy.interpolate costs a quarter of a second, and only this
-        # cross-checking path needs it.
+        # Imported here: scipy.interpolate is slow to import, and only this cross-checking
+        # path needs it.
         from scipy.interpolate import RegularGridInterpolator
 
         d, a = self.d_grid_cm, self.alpha_grid_deg
