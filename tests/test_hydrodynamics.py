@@ -29,7 +29,7 @@ D, DR = P.linear_damping_ns_per_m, P.yaw_damping_nms
 
 
 def test_default_jets_give_the_papers_top_speed_and_turning_radius():
-    assert pytest.approx(0.784, abs=1e-3) == M / D  # surge time constant (PAPER_NOTES)
+    assert pytest.approx(0.784, abs=1e-3) == M / D  # surge time constant (docs/paper.md)
     assert pytest.approx(0.0577, abs=1e-4) == J / DR  # yaw time constant
     assert P.top_speed_m_s == pytest.approx(0.10, rel=1e-3)
     assert P.top_speed_m_s / P.top_yaw_rate_rad_s == pytest.approx(0.158, rel=1e-3)

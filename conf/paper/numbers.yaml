@@ -1,4 +1,4 @@
-# What Guo, Li, Guo (2020) report, as read in PAPER_NOTES.md ("Experiments and reported numbers"),
+# What Guo, Li, Guo (2020) report, as read in docs/paper.md ("The experiments"),
 # for the reproduction report (experiments/reproduce.py). One claim per entry:
 #   scenario, obstacles  the condition (obstacles only for the random field; null = any)
 #   agent                fuzzy | basic, or null for a number that holds for every agent
@@ -161,7 +161,7 @@ statements:
   - {kind: at_most, scenario: front, agent: fuzzy, metric: max_cross_track_m, value: 0.1,
      bound: head_on_offset_m,
      claim: "Fig. 18 read as cross-track error <= 0.1 m, front (reading not chosen)",
-     source: "Fig. 18, PAPER_NOTES"}
+     source: "Fig. 18; bounds in docs/paper.md"}
   - {kind: rate, scenario: random, obstacles: 20, agent: fuzzy, metric: success, value: 1.0,
      claim: "reaches the target among 20 random obstacles", source: "Fig. 8a"}
   - {kind: rate, scenario: random, obstacles: 30, agent: fuzzy, metric: success, value: 1.0,

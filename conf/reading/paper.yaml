@@ -1,7 +1,7 @@
 # @package _global_
 # reading=paper (the default): the project's best reading of the paper's text. Each choice
 # names the sentence it rests on and, where two sentences conflict, the one it gives up.
-# Guo, Li, Guo (2020); PAPER_NOTES.md "Readings that conflict". Chosen from the text alone,
+# Guo, Li, Guo (2020); docs/paper.md, "Readings that conflict". Chosen from the text alone,
 # never from the results; the other readings of conf/reading/ stay one override away.
 reading:
   name: paper
@@ -19,7 +19,7 @@ reading:
     # min(D_L1, D_L2) without a range), but the full-range reading is kept as reading=no_gate.
     side_gate_m: eq14
     # The text is silent on ties; a tie broken by the target's side keeps the planner
-    # mirror-symmetric (Table 2's two halves are mirror images in PAPER_NOTES' reading).
+    # mirror-symmetric (Table 2's two halves are mirror images in the reading of docs/paper.md).
     tie: target
   basic:
     # The basic method is not defined. Sec. 5: "although the robot can safely reach the target

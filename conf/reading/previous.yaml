@@ -1,6 +1,6 @@
 # @package _global_
-# reading=previous: the project's default before the readings were named (up to Dec 2026),
-# kept so that its results can be reproduced and set beside reading=paper.
+# reading=previous: the readings the project's first version used, kept so that their results
+# can be reproduced and set beside reading=paper.
 reading:
   name: previous
   fuzzy:
