@@ -227,8 +227,9 @@ class SURParallelEnv(ParallelEnv):
         self.action_spaces = dict.fromkeys(self.possible_agents, self._act_space)
         self.state_space = self._state_space()
         self.np_random, _ = seeding.np_random(None)
-        self._episode: tuple[np.random.Generator, list[dict[str, tuple[float, float]]]] | None
-        self._episode = None  # the generator before reset drew the episode, and its commands
+        # The generator as it was before reset drew the episode, and every step's (X, N) of each
+        # live robot in turn, flat (plain floats: nothing for the garbage collector to scan).
+        self._episode: tuple[np.random.Generator, list[float]] | None = None
         self._renderer = None
         self._window = None
 
@@ -396,10 +397,12 @@ class SURParallelEnv(ParallelEnv):
     def _advance(self, commands: dict[str, tuple[float, float]]):
         """One control period with the live robots' checked (X, N) fractions; ``step``'s result.
         A finished robot stays parked, its jets off."""
-        self._episode[1].append(commands)
         surge, yaw = [0.0] * len(self.possible_agents), [0.0] * len(self.possible_agents)
         xmax, nmax = self._max_surge_n, self._max_yaw_nm
-        for agent, (x, n) in commands.items():
+        record = self._episode[1]
+        for agent in self.agents:
+            x, n = command = commands[agent]
+            record += command
             i = self._index[agent]
             surge[i] = min(max(x, -1.0), 1.0) * xmax
             yaw[i] = min(max(n, -1.0), 1.0) * nmax
@@ -503,9 +506,13 @@ class SURParallelEnv(ParallelEnv):
     def __setstate__(self, state: dict[str, Any]) -> None:
         SURParallelEnv.__init__(self, **state["config"])
         if state["episode"] is not None:
-            self.np_random, commands = state["episode"]
+            self.np_random, record = state["episode"]
             self.reset()
-            for step in commands:
+            commands = zip(record[0::2], record[1::2], strict=True)
+            remaining = len(record) // 2
+            while remaining:  # the episode's steps again, each live robot's command in turn
+                step = {agent: next(commands) for agent in self.agents}
+                remaining -= len(step)
                 self._advance(step)
         self.np_random, _ = seeding.np_random(None)  # its own episodes, unless seeded
 
