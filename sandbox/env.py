@@ -84,6 +84,9 @@ class SURParallelEnv(ParallelEnv):
        ``terminate_on_collision=True``, it touched anything.
     2. Truncation: ``max_time_s`` of simulated time have passed (``max_cycles`` steps if given);
        the default is the scenario's own ``max_time_s`` (every ``conf/scenario`` file has one).
+       Every robot still running at that step is truncated, also one that arrives on it (it
+       reads terminated and truncated), so the last step truncates every robot in it: RLlib
+       ends the episode on ``all(truncateds)``.
     A finished robot leaves ``agents`` but stays in the water, parked with its jets off, so it is
     still an obstacle to the others.
 
@@ -430,7 +433,7 @@ class SURParallelEnv(ParallelEnv):
             observations[agent] = obs[i]
             rewards[agent] = reward
             terminations[agent] = arrived or (self.terminate_on_collision and touched > 0)
-            truncations[agent] = timed_out and not terminations[agent]
+            truncations[agent] = timed_out
             infos[agent] = self._info(i)
         self._distance = distance
         self.agents = [a for a in self.agents if not (terminations[a] or truncations[a])]

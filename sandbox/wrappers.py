@@ -9,10 +9,10 @@ Its reset infos leave out the outcome keys (``sandbox.env.OUTCOME_KEYS``): Super
 merge the next episode's reset infos over the final step's, whose outcome thus survives. By default
 terminations and truncations are reported only for the robots that were still running at that step,
 exactly as the env reported them: each robot ends once, an arrival as a termination and the time
-limit as a truncation. With ``every_slot=True`` they are reported for every slot at every step, a
-finished slot's as they were at its end, for libraries that look up every agent in every dict
-(skrl). SuperSuit 3.11's ``black_death_v3``, which does the same job, reports every end as both and
-only when all robots end together.
+limit as a truncation (an arrival on the time limit's step as both). With ``every_slot=True`` they
+are reported for every slot at every step, a finished slot's as they were at its end, for libraries
+that look up every agent in every dict (skrl). SuperSuit 3.11's ``black_death_v3``, which does the
+same job, reports every end as both and only when all robots end together.
 """
 
 from __future__ import annotations

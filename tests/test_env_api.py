@@ -116,3 +116,25 @@ def test_the_fixed_agents_wrapper_passes_the_parallel_api_test(every_slot):
 
     env = FixedAgents(sandbox.parallel_env(scenario="front_agents"), every_slot=every_slot)
     parallel_api_test(env, num_cycles=300)
+
+
+def arrival_step(**config) -> int:
+    """The step on which front_agents' master robot (its target 0.3 m ahead) arrives."""
+    env = sandbox.parallel_env(scenario="front_agents", target=[0.3, 0.95], **config)
+    env.reset(seed=0)
+    steps = 0
+    while "sur_0" in env.agents:
+        env.step({a: [0.5, 0.0] for a in env.agents})
+        steps += 1
+    return steps
+
+
+def test_an_arrival_on_the_time_limits_step_is_truncated_too_so_every_robot_ends_alike():
+    steps = arrival_step()
+    env = sandbox.parallel_env(scenario="front_agents", target=[0.3, 0.95], max_cycles=steps)
+    env.reset(seed=0)
+    for _ in range(steps):
+        _, _, terms, truncs, infos = env.step({a: [0.5, 0.0] for a in env.agents})
+    assert env.agents == []
+    assert terms == {"sur_0": True, "sur_1": False} and infos["sur_0"]["reached"]
+    assert truncs == {"sur_0": True, "sur_1": True}  # RLlib's __all__ is all(truncateds)

@@ -45,7 +45,7 @@ def test_fixed_agents_keeps_every_slot_and_ends_each_robot_once():
     kinds = {tuple(v[0]) for v in ends.values()}
     assert all(len(v) == 1 for v in ends.values())
     assert kinds == {(True, False), (False, True)}  # arrivals end as terminations, the limit
-    for agent, info in finals.items():  # as truncations, never both
+    for agent, info in finals.items():  # as truncations (none arrives on the limit's step)
         assert info["reached"] == ends[agent][0][0]
 
 
@@ -195,3 +195,18 @@ def test_ppo_with_a_seed_learns_on_the_vec_env():
     model.learn(total_timesteps=1024)  # SuperSuit's ConcatVecEnv crashes here without seed()
     assert model.num_timesteps == 1024
     assert venv.observation_space.shape == (9,) and venv.num_envs == 8
+
+
+def test_an_arrival_on_the_time_limits_step_is_a_termination_for_sb3():
+    from tests.test_env_api import arrival_step
+
+    steps = arrival_step()
+    venv = sandbox.vec_env(1, scenario="front_agents", target=[0.3, 0.95], max_cycles=steps)
+    venv.seed(0)
+    venv.reset()
+    venv.env_method("reset", seed=0)  # the layout arrival_step measured
+    for _ in range(steps):
+        _, _, dones, infos = venv.step(np.tile([0.5, 0.0], (2, 1)))
+    assert dones.tolist() == [True, True]
+    assert infos[0]["reached"] and not infos[0]["TimeLimit.truncated"]  # no bootstrap there
+    assert infos[1]["TimeLimit.truncated"]
