@@ -8,7 +8,7 @@ periods and compare the robots' states bit for bit: the two revisions must simul
 thing for the speeds to be comparable. It prints robot-steps/s (per CPU second, the median of
 the rounds) of each and their ratio. The child compiles the revision's kernels on its first run.
 
-Issue 12's baseline is ``22c8dbc``, the last commit before batched forcing.
+The default revision is ``22c8dbc``, the last commit before batched forcing.
 """
 
 from __future__ import annotations
