@@ -21,6 +21,7 @@ nav:
   - Controllers: controllers.md
   - Studies: studies.md
   - Reproduction: reproduction.md
+  - Reproduction report: figures/reproduction_report.md
   - The paper: paper.md
   - Learning: learning.md
   - Performance: performance.md
@@ -30,7 +31,7 @@ nav:
       - Controllers: api/agents.md
       - Entry points: api/experiments.md
 
-# The generated tables under figures/ are included into pages (snippets) and linked from them.
+# The other generated tables under figures/ are included into pages (snippets) or linked.
 not_in_nav: |
   /figures/*.md
 
