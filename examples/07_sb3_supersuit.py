@@ -34,7 +34,8 @@ def train(steps: int, copies: int = 2, num_cpus: int = 0, **config) -> PPO:
     env = ss.pettingzoo_env_to_vec_env_v1(env)
     env = ss.concat_vec_envs_v1(env, copies, num_cpus=num_cpus, base_class="stable_baselines3")
     env = VecMonitor(env, info_keywords=("success",))
-    model = PPO("MlpPolicy", env, n_steps=256, batch_size=256, seed=0)
+    # No PPO(seed=...): it calls the vec env's seed(), which SuperSuit's ConcatVecEnv lacks.
+    model = PPO("MlpPolicy", env, n_steps=256, batch_size=256)
     return model.learn(steps)
 
 
