@@ -1,7 +1,7 @@
 # Two entry points on a fresh machine with Python 3.11 and pip:
 #   make sweep   creates .venv, installs the project, runs the default study
-#   make test    creates .venv, installs the dev, docs, rl and orca extras, runs the whole test
-#                suite and builds the docs site
+#   make test    creates .venv, installs the dev, docs, marl (rl, BenchMARL, RLlib, skrl) and
+#                orca extras, runs the whole test suite and builds the docs site
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
@@ -11,7 +11,7 @@ export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
 export NO_MKDOCS_2_WARNING ?= 1
 
-.PHONY: sweep test lint bench readme readme-rl docs docs-serve install install-dev clean
+.PHONY: sweep test lint bench readme readme-rl docs docs-serve install install-dev recipe-agilerl clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -29,7 +29,7 @@ $(STAMP): pyproject.toml | $(PY)
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
-	$(PY) -m pip install --quiet -e ".[dev,docs,rl,orca]"  # rl: torch pinned (see pyproject.toml)
+	$(PY) -m pip install --quiet -e ".[dev,docs,marl,orca]"  # torch pinned (see pyproject.toml)
 	$(PY) -m compileall -q $(PACKAGES)
 	$(PY) -m sandbox.warmup
 	touch $@ $(STAMP)
@@ -107,5 +107,15 @@ docs: $(DEV_STAMP)
 docs-serve: $(DEV_STAMP)
 	$(PY) -m mkdocs serve
 
+# AgileRL pins pymunk<7.4 and TensorDict 0.13 (TorchRL 0.11 needs 0.11): a venv of its own, its
+# smoke test, then its recipe (examples/12_agilerl_ippo.py) on multi with 4 robots.
+AGILERL_VENV ?= .venv-agilerl
+recipe-agilerl:
+	$(PYTHON) -m venv $(AGILERL_VENV)
+	$(AGILERL_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(AGILERL_VENV)/bin/python -m pip install --quiet -e ".[agilerl]" pytest
+	$(AGILERL_VENV)/bin/python -m pytest -q -p no:cacheprovider tests/test_recipes_agilerl.py
+	$(AGILERL_VENV)/bin/python examples/12_agilerl_ippo.py $(or $(STEPS),20000)
+
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) $(AGILERL_VENV) build *.egg-info

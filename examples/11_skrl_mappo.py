@@ -35,7 +35,7 @@ class Tally(BaseParallelWrapper):
     episodes = successes = 0
 
     def step(self, actions):
-        step = self.env.step(actions)
+        step = super().step(actions)
         _, _, terminations, truncations, infos = step
         for agent, terminated in terminations.items():
             if terminated or truncations[agent]:
