@@ -23,6 +23,7 @@ nav:
   - Reproduction: reproduction.md
   - The paper: paper.md
   - Learning: learning.md
+  - Training with MARL libraries: learning/libraries.md
   - Performance: performance.md
   - Architecture: architecture.md
   - API reference:

@@ -13,3 +13,5 @@ hydra:
     - pkg://benchmarl.conf
 
 seed: 0
+experiment:
+  loggers: [csv]                 # BenchMARL's default adds wandb, which needs an account
