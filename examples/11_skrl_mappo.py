@@ -94,7 +94,9 @@ def train(timesteps: int, **config) -> tuple[MAPPO, Tally]:
     env = wrap_env(FixedAgents(tally, every_slot=True), wrapper="pettingzoo")
     agent = make_agent(env)
     cfg = {"timesteps": timesteps, "headless": True, "disable_progressbar": True}
+    cfg["close_environment_at_exit"] = False  # closed here, not by skrl's exit hook
     SequentialTrainer(env=env, agents=agent, cfg=cfg).train()
+    env.close()
     return agent, tally
 
 
