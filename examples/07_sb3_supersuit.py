@@ -41,6 +41,7 @@ def train(steps: int, copies: int = 2, num_cpus: int = 0, **config) -> PPO:
 
 def main(steps: int = 200_000) -> None:
     model = train(steps, num_cpus=2, **MULTI)
+    model.get_env().close()  # SuperSuit's worker processes: the interpreter waits for them
     episodes = list(model.ep_info_buffer)
     success = sum(e["success"] for e in episodes) / max(len(episodes), 1)
     print(f"last {len(episodes)} robot-episodes: success {success:.2f}")
