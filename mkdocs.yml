@@ -24,6 +24,7 @@ nav:
   - Reproduction report: figures/reproduction_report.md
   - The paper: paper.md
   - Learning: learning.md
+  - Training with MARL libraries: learning/libraries.md
   - Performance: performance.md
   - Architecture: architecture.md
   - API reference:
