@@ -1,0 +1,133 @@
+"""``python -m experiments.bound agent=orca``: what a task allows, from why robots fail on it.
+
+Runs a controller (by default the privileged ORCA, which knows every robot's and mover's
+position and velocity) over the sweep's seeds of a condition (by default ``multi`` with 4
+robots) and sorts every robot-episode by how it ended: success, a timeout without contact, or
+the kind of its first contact, the one that cost it success:
+
+- ``mover from behind``: a moving obstacle touched it from more than 90 deg off its bow. The
+  movers are as fast as the robot's top speed, so a robot cannot outrun one that closes from
+  behind, and its four sonar beams (+-30, +-90 deg) never see it coming.
+- ``mover ahead``: a moving obstacle within 90 deg of its bow.
+- ``robot at the centre`` / ``robot elsewhere``: another robot, within ``centre_m`` of the
+  ring's centre (where every path crosses) or not.
+- ``static obstacle``, ``wall``.
+
+It prints the table, and the estimate of the bound: the success rate if every failure but the
+``mover from behind`` contacts were avoided. That is an estimate, not a proof: a robot flying
+another path meets the movers at other times. Any key of ``conf/job.yaml`` can be set on the
+command line (``scenario=multi robots=8 seeds=30 agent=fuzzy``).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections import Counter
+
+import numpy as np
+from hydra import compose, initialize_config_module
+
+from agents.base import act_all
+from experiments import cli, job
+from experiments.episode import controller_seed
+
+DEFAULTS = {"scenario": ["scenario=multi", "robots=4"], "agent": ["agent=orca"]}
+"""The condition when the command line does not name a scenario, or an agent."""
+
+CENTRE_M = 0.5
+"""Radius (m) around the ring's centre inside which a robot-robot contact counts as central."""
+
+KINDS = (
+    "success",
+    "timeout, no contact",
+    "mover from behind",
+    "mover ahead",
+    "robot at the centre",
+    "robot elsewhere",
+    "static obstacle",
+    "wall",
+)
+
+
+def first_contact(env, robot: int) -> str | None:
+    """The kind of robot ``robot``'s first contact this episode, as it happens (None if none)."""
+    for contact in env.world.contacts:
+        if contact.robot != robot:
+            continue
+        scene = env.scene()
+        x, y, psi = scene.robot_poses[robot]
+        if contact.other == "mover":
+            mx, my = scene.mover_positions[contact.other_index]
+            bearing = math.atan2(my - y, mx - x) - psi
+            off_bow = abs(math.atan2(math.sin(bearing), math.cos(bearing)))
+            return "mover from behind" if off_bow > math.pi / 2 else "mover ahead"
+        if contact.other == "robot":
+            xmin, ymin, xmax, ymax = scene.bounds
+            centre = ((xmin + xmax) / 2, (ymin + ymax) / 2)
+            central = math.dist((x, y), centre) < CENTRE_M
+            return "robot at the centre" if central else "robot elsewhere"
+        return {"obstacle": "static obstacle", "wall": "wall"}[contact.other]
+    return None
+
+
+def episode_outcomes(env, controllers, seed: int) -> list[tuple[str, bool, int]]:
+    """Each robot's (kind of end, reached, contacts) in the episode ``seed``."""
+    obs, _ = env.reset(seed=seed)
+    for i, controller in enumerate(controllers):
+        controller.reset(controller_seed(seed, i))
+        if hasattr(controller, "attach"):
+            controller.attach(env, i)
+    agents = list(env.possible_agents)
+    first: list[str | None] = [None] * len(agents)
+    last: dict[str, dict] = {}
+    while env.agents:
+        active = list(env.agents)
+        index = [agents.index(a) for a in active]
+        actions = act_all([controllers[i] for i in index], np.stack([obs[a] for a in active]))
+        obs, _, _, _, infos = env.step(dict(zip(active, actions, strict=True)))
+        last.update(infos)
+        for i in index:
+            if first[i] is None:
+                first[i] = first_contact(env, i)
+    outcomes = []
+    for i, agent in enumerate(agents):
+        reached, contacts = bool(last[agent]["reached"]), int(last[agent]["contacts"])
+        end = "success" if reached else "timeout, no contact"
+        outcomes.append((first[i] or end, reached, contacts))
+    return outcomes
+
+
+def main(overrides: list[str]) -> None:
+    """Run the condition and print the table of ends and the bound's estimate."""
+    keys = {item.split("=", 1)[0] for item in overrides}
+    overrides = [item for key, items in DEFAULTS.items() if key not in keys for item in items] + [
+        *overrides
+    ]
+    with initialize_config_module("conf", version_base="1.3"):
+        cfg = compose("job", overrides=overrides)
+    job.check(cfg)
+    env = job.make_env(cfg)
+    controllers = job.make_controllers(cfg, len(env.possible_agents))
+    kinds: Counter[str] = Counter()
+    contacts = []
+    for seed in job.seeds_of(cfg):
+        for kind, _, count in episode_outcomes(env, controllers, seed):
+            kinds[kind] += 1
+            contacts.append(count)
+    n = sum(kinds.values())
+    print(f"{' '.join(overrides)}: {n} robot-episodes, {np.mean(contacts):.2f} contacts a robot")
+    print("| end (first contact) | robot-episodes | share |")
+    print("| --- | ---: | ---: |")
+    for kind in KINDS:
+        print(f"| {kind} | {kinds[kind]} | {kinds[kind] / n:.1%} |")
+    unavoidable = kinds["mover from behind"]
+    print(
+        f"bound estimate: success <= {(n - unavoidable) / n:.1%} "
+        f"({unavoidable} of {n} first contacts are movers from behind)"
+    )
+
+
+if __name__ == "__main__":
+    with cli.bad_input_exits():
+        main(sys.argv[1:])
