@@ -1,0 +1,80 @@
+"""The neighbour tracker (``sandbox.neighbours``): the nearest robots and movers in the body
+frame, nearest first, empty slots zero, after index 8, leaving indices 0-8 as they were."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pettingzoo.test import parallel_api_test
+
+import sandbox
+from sandbox import contract
+
+TRACKED = ["sonar", "neighbours"]
+ACTIONS = np.array([[1.0, 0.2], [0.6, -0.4], [1.0, 0.0], [0.3, 1.0]], np.float32)
+
+
+def expected(scene, robot: int, slots: int = 3, reach: float = 1.5) -> list[float]:
+    """Robot ``robot``'s tracker fields computed body by body from the env's scene."""
+    x, y, psi = scene.robot_poses[robot]
+    vx, vy = scene.robot_velocities[robot, :2]
+    others = [
+        (scene.robot_poses[j, :2], scene.robot_velocities[j, :2])
+        for j in range(len(scene.robot_poses))
+        if j != robot
+    ]
+    others += list(zip(scene.mover_positions, scene.mover_velocities, strict=True))
+    near = sorted(
+        (math.dist(p, (x, y)), k, p, v)
+        for k, (p, v) in enumerate(others)
+        if math.dist(p, (x, y)) <= reach
+    )
+    c, s = math.cos(psi), math.sin(psi)
+    fields = []
+    for _, _, (px, py), (qx, qy) in near[:slots]:
+        dx, dy, dvx, dvy = px - x, py - y, qx - vx, qy - vy
+        fields += [1.0, c * dx + s * dy, -s * dx + c * dy, c * dvx + s * dvy, -s * dvx + c * dvy]
+    return fields + [0.0] * (5 * slots - len(fields))
+
+
+def test_the_tracker_reads_the_nearest_bodies_in_the_body_frame():
+    env = sandbox.parallel_env(scenario="multi", robots=4, sensors=TRACKED)
+    obs, _ = env.reset(seed=2)
+    seen = 0
+    for _ in range(150):
+        scene = env.scene()
+        for i, agent in enumerate(env.possible_agents):
+            if agent in obs:
+                tail = obs[agent][contract.OBS_SIZE :]
+                np.testing.assert_allclose(tail, expected(scene, i), atol=1e-5)
+                seen += int(tail[0])
+        live = {a: ACTIONS[k] for k, a in enumerate(env.possible_agents) if a in env.agents}
+        obs, *_ = env.step(live)
+    assert seen > 0  # some robot tracked a neighbour
+
+
+def test_a_robot_alone_reads_empty_slots():
+    env = sandbox.parallel_env(scenario="solo", sensors=TRACKED)
+    obs, _ = env.reset(seed=0)
+    assert obs["sur_0"].shape == (contract.OBS_SIZE + 15,)
+    np.testing.assert_array_equal(obs["sur_0"][contract.OBS_SIZE :], 0.0)
+
+
+def test_indices_0_to_8_are_as_without_the_tracker_and_stay_in_the_space():
+    tracked = sandbox.parallel_env(scenario="multi", robots=4, sensors=TRACKED, normalize_obs=True)
+    plain = sandbox.parallel_env(scenario="multi", robots=4, normalize_obs=True)
+    a, _ = tracked.reset(seed=5)
+    b, _ = plain.reset(seed=5)
+    space = tracked.observation_space("sur_0")
+    for _ in range(100):
+        for agent in b:
+            np.testing.assert_array_equal(a[agent][: contract.OBS_SIZE], b[agent])
+            assert space.contains(a[agent])
+        live = {x: ACTIONS[k] for k, x in enumerate(plain.possible_agents) if x in plain.agents}
+        a, *_ = tracked.step(live)
+        b, *_ = plain.step(live)
+
+
+def test_pettingzoo_parallel_api_with_the_tracker():
+    parallel_api_test(sandbox.parallel_env(scenario="multi", sensors=TRACKED), num_cycles=100)
