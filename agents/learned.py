@@ -1,64 +1,48 @@
 """A policy trained by ``python -m experiments.train``, driving one robot through the protocol.
 
-The checkpoint is a training run's folder: ``policy.zip`` (Stable-Baselines3 PPO),
-``vecnormalize.pkl`` (the running observation statistics) and ``checkpoint.json`` (the
-observation size and the physical scales the env divided by, with ``normalize_obs``). The
-controller sees the env's plain observation, as every controller does, and repeats the
-training pipeline on it: divide by the scales and clip to [-1, 1], standardise with the
-statistics, then take the policy's mean action (deterministic). A checkpoint is refused, with
-a one-line error, when it is missing or when its observation size or scales do not fit the
-condition's robot and sonar (a policy trained on a 0.8 m sonar has never seen a 1.2 m reading).
-The tank diagonal that scaled the target distance is the training arena's, kept as trained.
-A policy trained with extra sensors (``conf/sensor``) reads their fields after index 8: the
-env must carry them in the same order; fields beyond the policy's are left out.
+The checkpoint is a folder in the data-only format of ``agents.checkpoint``: the actor's
+weights (``policy.pt``, loaded with ``torch.load(weights_only=True)``), the running observation
+statistics (``normalization.npz``) and ``checkpoint.json`` (the network, the observation size
+and the physical scales the env divided by, with ``normalize_obs``). Loading one never runs
+code from it. The controller sees the env's plain observation, as every controller does, and
+repeats the training pipeline on it: divide by the scales and clip to [-1, 1], standardise with
+the statistics and clip, then take the actor's mean action (deterministic). A checkpoint is
+refused, with a one-line error, when it is missing, carries anything but data, or when its
+observation size or scales do not fit the condition's robot and sonar (a policy trained on a
+0.8 m sonar has never seen a 1.2 m reading). The tank diagonal that scaled the target distance
+is the training arena's, kept as trained. A policy trained with extra sensors (``conf/sensor``)
+reads their fields after index 8: the env must carry them in the same order; fields beyond the
+policy's are left out.
 """
 
 from __future__ import annotations
 
 import functools
-import json
 import math
-import pickle
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from agents import checkpoint as checkpoint_format
 from agents.base import Controller
+from agents.torch_threads import set_torch_threads
 from sandbox import contract
 from sandbox.params import ConfigError, robot_from, sonar_from
 from sandbox.sonar import require_four_beams
 
-FILES = ("policy.zip", "vecnormalize.pkl", "checkpoint.json")
-
 
 @functools.lru_cache(maxsize=8)
-def load(folder: str) -> tuple[Any, Any, dict[str, Any]]:
-    """The policy, the normalisation and the metadata of a checkpoint folder (cached: every
-    robot's controller shares one)."""
-    path = Path(folder)
-    if not path.is_dir():
-        raise ConfigError(
-            f"checkpoint={folder!r} is not a folder; give a run of python -m experiments.train, "
-            "e.g. checkpoint=results/train/latest"
-        )
-    missing = [name for name in FILES if not (path / name).is_file()]
-    if missing:
-        raise ConfigError(f"checkpoint={folder!r} has no {', '.join(missing)}: not a training run")
+def load(folder: str) -> tuple[Any, dict[str, np.ndarray], dict[str, Any]]:
+    """The actor, the observation statistics and the metadata of a checkpoint folder (cached:
+    every robot's controller shares one); see ``agents.checkpoint.load``."""
     try:
-        import torch
-        from stable_baselines3 import PPO
+        import torch  # noqa: F401
     except ImportError as error:
         raise ConfigError(
             f"agent=learned needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
         ) from None
-    torch.set_num_threads(1)
-    meta = json.loads((path / "checkpoint.json").read_text())
-    model = PPO.load(path / "policy.zip", device="cpu")
-    with open(path / "vecnormalize.pkl", "rb") as f:
-        normalization = pickle.load(f)
-    return model.policy, normalization, meta
+    return checkpoint_format.load(folder)
 
 
 class LearnedController(Controller):
@@ -69,36 +53,41 @@ class LearnedController(Controller):
         checkpoint: str | None,
         robot: str | dict = "sur",
         sonar: str | dict = "us1000",
+        torch_threads: int | None = None,
     ):
         if not checkpoint:
             raise ConfigError(
                 "agent=learned needs checkpoint=<folder of python -m experiments.train>, "
-                "e.g. checkpoint=results/train/latest"
+                "e.g. checkpoint=checkpoints/ppo_solo"
             )
         self.checkpoint = str(checkpoint)
-        self.policy, self.normalization, meta = load(self.checkpoint)
+        self.actor, self.stats, meta = load(self.checkpoint)
+        set_torch_threads(torch_threads, "agent.torch_threads")
         sonar_params = sonar_from(sonar)
         require_four_beams(sonar_params, type(self).__name__)
         self._check(meta, robot_from(robot), sonar_params)
         self.obs_size = int(meta["obs_size"])
         scale = np.asarray(meta["obs_scale"], dtype=np.float32)
         self.scale = scale if meta["normalize_obs"] else None
+        norm = meta["normalization"]
+        self.clip_obs, epsilon = float(norm["clip_obs"]), float(norm["epsilon"])
+        self.mean, self.std = self.stats["mean"], np.sqrt(self.stats["var"] + epsilon)
 
     def _check(self, meta: dict[str, Any], robot, sonar) -> None:
         """One-line errors for a checkpoint that does not fit this observation."""
         where = f"checkpoint={self.checkpoint!r}"
-        sizes = {
-            "checkpoint.json": int(meta["obs_size"]),
-            "policy": int(np.prod(self.policy.observation_space.shape)),
-            "vecnormalize.pkl": int(np.prod(self.normalization.obs_rms.mean.shape)),
-        }
-        for part, size in sizes.items():
-            if size != sizes["checkpoint.json"] or size < contract.OBS_SIZE:
-                raise ConfigError(
-                    f"{where}: its {part} takes observations of size {size} and its "
-                    f"checkpoint.json says {sizes['checkpoint.json']}: they must agree, and be "
-                    f"at least {contract.OBS_SIZE}"
-                )
+        size, policy = int(meta["obs_size"]), meta["policy"]
+        if int(policy["obs_size"]) != size or size < contract.OBS_SIZE:
+            raise ConfigError(
+                f"{where}: its policy takes observations of size {policy['obs_size']} and its "
+                f"checkpoint.json says {size}: they must agree, and be at least "
+                f"{contract.OBS_SIZE}"
+            )
+        if int(policy["action_size"]) != contract.ACT_SIZE:
+            raise ConfigError(
+                f"{where}: its policy gives {policy['action_size']} actions; the env takes "
+                f"{contract.ACT_SIZE} (surge, yaw)"
+            )
         if not meta["normalize_obs"]:
             return
         scale = meta["obs_scale"]
@@ -142,6 +131,9 @@ class LearnedController(Controller):
         obs = obs[:, : self.obs_size]
         if self.scale is not None:
             obs = np.clip(obs / self.scale, -1.0, 1.0)
-        obs = self.normalization.normalize_obs(obs).astype(np.float32)
-        actions, _ = self.policy.predict(obs, deterministic=True)
+        obs = np.clip((obs - self.mean) / self.std, -self.clip_obs, self.clip_obs)
+        import torch
+
+        with torch.no_grad():
+            actions = self.actor(torch.as_tensor(obs.astype(np.float32))).numpy()
         return np.clip(actions, -1.0, 1.0).astype(np.float32)

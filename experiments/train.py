@@ -7,13 +7,16 @@ Hyperparameters are in ``conf/train/ppo.yaml``; every key can be set on the comm
 (``train.learning_rate=1e-4``, ``env.reward.in_contact_per_s=-2``, ``n_procs=2``).
 
 The run folder, ``results/train/<timestamp>_<pid>/`` (``results/train/latest`` points at the
-newest), holds what ``agent=learned checkpoint=<folder>`` loads, ``policy.zip``,
-``vecnormalize.pkl`` and ``checkpoint.json`` (observation size and scales; all three rewritten
-at every progress line, so a run cut short leaves a usable checkpoint), and beside them the
-resolved ``config.yaml``, the learning curve (``curve.csv``, ``curve.png``: mean return and
-success rate of the robot-episodes that ended in each stretch of ``log_every`` agent-steps) and
-``train.log`` with the progress lines (agent-steps, steps/s, ETA). With the same config and
-seed on one machine, the curve and the policy's weights are the same, bit for bit.
+newest), holds the checkpoint ``agent=learned checkpoint=<folder>`` loads, in the data-only
+format of ``agents.checkpoint``: ``policy.pt`` (the actor's weights), ``normalization.npz``
+(the observation statistics) and ``checkpoint.json`` (the network, observation size, fields and
+scales), all three rewritten at every progress line, so that a run cut short leaves a usable
+checkpoint. Beside them: the resolved ``config.yaml``, the learning curve (``curve.csv``,
+``curve.png``: mean return and success rate of the robot-episodes that ended in each stretch of
+``log_every`` agent-steps) and ``train.log`` with the progress lines (agent-steps, steps/s,
+ETA). With the same config and seed on one machine, the curve and the policy's weights are the
+same, bit for bit. Torch runs on one thread unless ``train.torch_threads`` or
+``OMP_NUM_THREADS`` says otherwise (``agents.torch_threads``).
 """
 
 from __future__ import annotations
@@ -31,15 +34,14 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
+from agents import checkpoint as checkpoint_format
+from agents.torch_threads import set_torch_threads
 from experiments import cli, interrupts, job
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
 
 cli.register_resolvers()
-
-POLICY, NORMALIZATION, CHECKPOINT = "policy.zip", "vecnormalize.pkl", "checkpoint.json"
-"""The files of a checkpoint (a training run's folder)."""
 
 CURVE = ["agent_steps", "episodes", "return_mean", "success_rate"]
 """Columns of ``curve.csv``."""
@@ -168,7 +170,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         ) from None
     import sandbox
 
-    torch.set_num_threads(int(cfg.train.torch_threads))
+    threads = set_torch_threads(cfg.train.torch_threads, "train.torch_threads")
     torch.use_deterministic_algorithms(True)
     kwargs, scenario = job.env_kwargs(cfg), cfg.scenario.name
     (folder / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
@@ -176,25 +178,35 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
     rows: list[dict[str, Any]] = []
     try:
         (scale,) = venv.get_attr("obs_scale", [0])
+        (fields,) = venv.get_attr("observation_fields", [0])
         robots = venv.num_envs // n_envs
         model, venv = make_model(cfg, venv, seed)
         meta = {
             "obs_size": int(venv.observation_space.shape[0]),
+            "observation_fields": [field.name for field in fields],
             "normalize_obs": bool(kwargs.get("normalize_obs", False)),
             "obs_scale": [float(x) for x in scale],
+            "normalization": {"clip_obs": float(venv.clip_obs), "epsilon": float(venv.epsilon)},
             "scenario": scenario,
             "robots": robots,
             "seed": seed,
+            "trainer": "stable-baselines3 PPO (experiments.train)",
         }
 
         def save() -> None:  # at every curve row, so that a run cut short leaves a checkpoint
-            model.save(folder / POLICY)
-            venv.save(folder / NORMALIZATION)
-            job.write_json({**meta, "steps": model.num_timesteps}, folder / CHECKPOINT)
+            spec, weights = checkpoint_format.from_sb3(model.policy)
+            rms = venv.obs_rms
+            info = {**meta, "steps": int(model.num_timesteps)}
+            checkpoint_format.save(folder, spec, weights, rms.mean, rms.var, info)
             job.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
 
         log.info(
-            "training %s agent-steps: %d worlds x %d robots of %s", steps, n_envs, robots, scenario
+            "training %s agent-steps: %d worlds x %d robots of %s, torch on %d thread(s)",
+            steps,
+            n_envs,
+            robots,
+            scenario,
+            threads,
         )
         model.learn(total_timesteps=steps, callback=_progress_callback(steps, every, rows, save))
         save()

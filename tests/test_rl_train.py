@@ -12,7 +12,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import sandbox
 from sandbox.params import ConfigError
 
 pytest.importorskip("stable_baselines3")
@@ -23,7 +22,8 @@ SMOKE = ["steps=20000", "n_envs=2", "train.n_steps=256", "log_every=4096", "env.
 
 
 def entry(module: str, args: list[str], results: Path) -> subprocess.CompletedProcess:
-    env = {**os.environ, "SUR_RESULTS": str(results), "SDL_VIDEODRIVER": "dummy"}
+    env = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}  # torch's default
+    env.update(SUR_RESULTS=str(results), SDL_VIDEODRIVER="dummy")
     return subprocess.run(
         [sys.executable, "-m", module, *args],
         cwd=ROOT,
@@ -43,16 +43,21 @@ def checkpoint(tmp_path_factory) -> Path:
 
 
 def test_training_writes_a_complete_run_folder(checkpoint):
-    for name in ("policy.zip", "vecnormalize.pkl", "checkpoint.json", "config.yaml"):
+    for name in ("policy.pt", "normalization.npz", "checkpoint.json", "config.yaml"):
         assert (checkpoint / name).is_file(), name
+    assert not list(checkpoint.glob("*.pkl")) and not list(checkpoint.glob("*.zip"))
     assert (checkpoint / "curve.png").stat().st_size > 10_000
     curve = pd.read_csv(checkpoint / "curve.csv")
     assert curve["agent_steps"].tolist() == [4096 * k for k in range(1, 6)]  # 2 x 4 x 256 a rollout
     assert curve["episodes"].iloc[-1] > 0 and curve["success_rate"].between(0, 1).any()
     meta = json.loads((checkpoint / "checkpoint.json").read_text())
     assert meta["obs_size"] == 9 and meta["normalize_obs"] and meta["robots"] == 4
+    network = {"obs_size": 9, "hidden": [64, 64], "activation": "tanh", "action_size": 2}
+    assert meta["policy"] == network
+    assert meta["observation_fields"][:4] == ["L1", "L2", "R1", "R2"]
     log = (checkpoint / "train.log").read_text()
     assert "steps/s" in log and "ETA" in log
+    assert "torch on 1 thread(s)" in log  # without OMP_NUM_THREADS or train.torch_threads
 
 
 def test_the_checkpoint_runs_through_experiments_run(checkpoint, tmp_path):
@@ -75,58 +80,33 @@ def test_the_checkpoint_runs_in_a_sweep_on_forked_workers(checkpoint, tmp_path):
 
 
 def test_training_is_repeatable_for_a_seed(checkpoint, tmp_path):
-    from stable_baselines3 import PPO
+    import torch
 
     done = entry("experiments.train", SMOKE, tmp_path)
     assert done.returncode == 0, done.stderr[-2000:]
     again = tmp_path / "train" / "latest"
     assert (again / "curve.csv").read_bytes() == (checkpoint / "curve.csv").read_bytes()
-    a = PPO.load(checkpoint / "policy.zip").policy.state_dict()
-    b = PPO.load(again / "policy.zip").policy.state_dict()
-    assert all(np.array_equal(a[k].numpy(), b[k].numpy()) for k in a)
-
-
-def test_the_controller_repeats_the_training_pipeline(checkpoint):
-    from agents.learned import LearnedController, load
-
-    controller = LearnedController(str(checkpoint))
-    policy, normalization, _ = load(str(checkpoint))
-    plain = sandbox.parallel_env(scenario="multi", robots=4)
-    scaled = sandbox.parallel_env(scenario="multi", robots=4, normalize_obs=True)
-    a, _ = plain.reset(seed=4)
-    b, _ = scaled.reset(seed=4)
-    mine = controller.decide(np.stack(list(a.values())))
-    obs = normalization.normalize_obs(np.stack(list(b.values())))
-    theirs, _ = policy.predict(obs.astype(np.float32), deterministic=True)
-    np.testing.assert_allclose(mine, np.clip(theirs, -1, 1), atol=1e-6)
+    a = torch.load(checkpoint / "policy.pt", weights_only=True)
+    b = torch.load(again / "policy.pt", weights_only=True)
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    for name in ("normalization.npz", "checkpoint.json"):
+        assert (again / name).read_bytes() == (checkpoint / name).read_bytes(), name
 
 
 def test_a_checkpoint_for_another_observation_is_refused(checkpoint, tmp_path):
-    import gymnasium
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+    import torch
 
+    from agents.checkpoint import network, save
     from agents.learned import LearnedController
 
-    class Ten(gymnasium.Env):
-        observation_space = gymnasium.spaces.Box(-1, 1, (10,), np.float32)
-        action_space = gymnasium.spaces.Box(-1, 1, (2,), np.float32)
-
-        def reset(self, seed=None, options=None):
-            return np.zeros(10, np.float32), {}
-
-        def step(self, action):
-            return np.zeros(10, np.float32), 0.0, True, False, {}
-
     meta = json.loads((checkpoint / "checkpoint.json").read_text())
+    spec = {**meta["policy"], "obs_size": 10}
     for folder, size in (("nine", 9), ("ten", 10)):  # checkpoint.json's size, the policy's is 10
-        venv = VecNormalize(DummyVecEnv([Ten]))
-        PPO("MlpPolicy", venv, n_steps=8, batch_size=8, device="cpu").save(
-            tmp_path / folder / "policy.zip"
-        )
-        venv.save(tmp_path / folder / "vecnormalize.pkl")
-        text = json.dumps({**meta, "obs_size": size, "normalize_obs": False})
-        (tmp_path / folder / "checkpoint.json").write_text(text)
+        (tmp_path / folder).mkdir()
+        torch.manual_seed(0)
+        weights = network(spec).state_dict()
+        info = {**meta, "obs_size": size, "normalize_obs": False}
+        save(tmp_path / folder, spec, weights, np.zeros(10), np.ones(10), info)
     with pytest.raises(
         ConfigError, match=r"policy takes observations of size 10 and its checkpoint\.json says 9"
     ):

@@ -15,4 +15,5 @@ normalize:                       # SB3 VecNormalize on top of normalize_obs; its
   norm_obs: true                 # are saved with the policy and applied by agent=learned
   norm_reward: true
   clip_obs: 10.0
-torch_threads: 1                 # one thread: repeatable, and faster for this small network
+torch_threads: null              # torch threads: null = 1 (faster for this small network), or
+                                 # torch's own when OMP_NUM_THREADS is set
