@@ -213,7 +213,8 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
     finally:
         venv.close()
     curve = pd.DataFrame(rows, columns=CURVE)
-    plot_curve(curve, folder / "curve.png", f"PPO on {scenario}, {robots} robots, seed {seed}")
+    who = f"{robots} robot{'s' if robots > 1 else ''}"
+    plot_curve(curve, folder / "curve.png", f"PPO on {scenario}, {who}, seed {seed}")
     return curve
 
 
