@@ -9,7 +9,7 @@ DEV_STAMP := $(VENV)/.installed-dev
 export SDL_VIDEODRIVER ?= dummy
 export MPLBACKEND ?= Agg
 
-.PHONY: sweep test lint bench readme readme-rl install install-dev clean
+.PHONY: sweep test lint bench readme readme-rl leaderboard install install-dev clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -77,22 +77,24 @@ readme: $(STAMP)
 	$(PY) -m agents.fuzzy --plot results/readme/fuzzy_surfaces.png
 	$(MAKE) readme-rl
 
-# The Training with RL section: the 2 M agent-step run, then the 30-seed comparisons on multi.
-RL_RUN := results/readme/ppo_multi4
+# The Training with RL section: the shipped checkpoints (checkpoints/README.md), then the
+# leaderboard, which plays them against every other controller.
+SAFE := env.terminate_on_collision=true env.reward.contact=-10 train.batch_size=512 train.n_epochs=5
+SHIP := policy.pt normalization.npz checkpoint.json config.yaml train.log curve.csv curve.png
+MULTI4_STEPS := 2490368
 readme-rl: $(DEV_STAMP)
-	$(PY) -m experiments.train steps=2000000 n_procs=2 log_every=65536
-	mkdir -p $(RL_RUN)
-	cd results/train/latest && cp policy.zip vecnormalize.pkl checkpoint.json config.yaml \
-		train.log curve.csv curve.png $(CURDIR)/$(RL_RUN)/
-	$(PY) -m experiments.sweep scenario=multi robots=4 agent=fuzzy,basic,learned,orca,random \
-		checkpoint=$(RL_RUN) name=rl_multi4
-	$(PY) -m experiments.rate_difference results/latest
-	cd results/latest && for f in summary comparison rate_difference; do \
-		cp $$f.md $(CURDIR)/results/readme/rl_multi4_$$f.md; done
-	$(PY) -m experiments.sweep scenario=multi robots=8 agent=fuzzy,basic,orca name=rl_multi8
-	$(PY) -m experiments.rate_difference results/latest
-	cd results/latest && for f in summary comparison rate_difference; do \
-		cp $$f.md $(CURDIR)/results/readme/rl_multi8_$$f.md; done
+	$(PY) -m experiments.train scenario=solo robots=null n_envs=16 $(SAFE) steps=524288 \
+		log_every=131072
+	mkdir -p checkpoints/ppo_solo && cd results/train/latest && cp $(SHIP) $(CURDIR)/checkpoints/ppo_solo/
+	$(PY) -m experiments.train scenario=multi robots=4 'sensor=[sonar,neighbours]' $(SAFE) \
+		steps=$(MULTI4_STEPS) log_every=131072
+	mkdir -p checkpoints/ppo_multi4_neighbours && cd results/train/latest && \
+		cp $(SHIP) $(CURDIR)/checkpoints/ppo_multi4_neighbours/
+	$(MAKE) leaderboard
+
+# Every controller on every named task (conf/leaderboard.yaml): docs/figures/leaderboard.md.
+leaderboard: $(DEV_STAMP)
+	$(PY) -m experiments.leaderboard --publish docs/figures/leaderboard.md
 
 clean:
 	rm -rf $(VENV) build *.egg-info
