@@ -86,7 +86,7 @@ readme: $(STAMP)
 # leaderboard, which plays them against every other controller.
 SAFE := env.terminate_on_collision=true env.reward.contact=-10 train.batch_size=512 train.n_epochs=5
 SHIP := policy.pt normalization.npz checkpoint.json config.yaml train.log curve.csv curve.png
-MULTI4_STEPS := 2490368
+MULTI4_STEPS := 2752512
 readme-rl: $(DEV_STAMP)
 	$(PY) -m experiments.train scenario=solo robots=null n_envs=16 $(SAFE) steps=524288 \
 		log_every=131072
