@@ -38,6 +38,9 @@ DEFAULTS = {"scenario": ["scenario=multi", "robots=4"], "agent": ["agent=orca"]}
 CENTRE_M = 0.5
 """Radius (m) around the ring's centre inside which a robot-robot contact counts as central."""
 
+CONTACT_M = 0.005
+"""Slack (m) within which a mover or robot counts as the surface the robot touches."""
+
 KINDS = (
     "success",
     "timeout, no contact",
@@ -50,25 +53,30 @@ KINDS = (
 )
 
 
-def first_contact(env, robot: int) -> str | None:
-    """The kind of robot ``robot``'s first contact this episode, as it happens (None if none)."""
-    for contact in env.world.contacts:
-        if contact.robot != robot:
-            continue
-        scene = env.scene()
-        x, y, psi = scene.robot_poses[robot]
-        if contact.other == "mover":
-            mx, my = scene.mover_positions[contact.other_index]
-            bearing = math.atan2(my - y, mx - x) - psi
-            off_bow = abs(math.atan2(math.sin(bearing), math.cos(bearing)))
-            return "mover from behind" if off_bow > math.pi / 2 else "mover ahead"
-        if contact.other == "robot":
-            xmin, ymin, xmax, ymax = scene.bounds
-            centre = ((xmin + xmax) / 2, (ymin + ymax) / 2)
-            central = math.dist((x, y), centre) < CENTRE_M
-            return "robot at the centre" if central else "robot elsewhere"
-        return {"obstacle": "static obstacle", "wall": "wall"}[contact.other]
-    return None
+def contact_kind(scene, robot: int) -> str:
+    """What robot ``robot`` is touching in ``scene`` (an ``env.scene()``), in the terms of
+    ``KINDS``: the nearest surface, read from the public views, not from the world."""
+    x, y, psi = scene.robot_poses[robot]
+    hull = scene.robot_radius_m[robot]
+    gaps = {"wall": scene.wall_clearance_m[robot], "static obstacle": np.inf}
+    movers = np.hypot(*(scene.mover_positions - (x, y)).T) - scene.mover_radius_m - hull
+    others = np.hypot(*(scene.robot_poses[:, :2] - (x, y)).T) - scene.robot_radius_m - hull
+    others[robot] = np.inf
+    gaps["mover"] = movers.min(initial=np.inf)
+    gaps["robot"] = others.min(initial=np.inf)
+    if min(gaps["mover"], gaps["robot"]) > scene.obstacle_clearance_m[robot] + CONTACT_M:
+        gaps["static obstacle"] = scene.obstacle_clearance_m[robot]
+    kind = min(gaps, key=gaps.get)
+    if kind == "mover":
+        mx, my = scene.mover_positions[int(np.argmin(movers))]
+        bearing = math.atan2(my - y, mx - x) - psi
+        off_bow = abs(math.atan2(math.sin(bearing), math.cos(bearing)))
+        return "mover from behind" if off_bow > math.pi / 2 else "mover ahead"
+    if kind == "robot":
+        xmin, ymin, xmax, ymax = scene.bounds
+        central = math.dist((x, y), ((xmin + xmax) / 2, (ymin + ymax) / 2)) < CENTRE_M
+        return "robot at the centre" if central else "robot elsewhere"
+    return kind
 
 
 def episode_outcomes(env, controllers, seed: int) -> list[tuple[str, bool, int]]:
@@ -88,8 +96,8 @@ def episode_outcomes(env, controllers, seed: int) -> list[tuple[str, bool, int]]
         obs, _, _, _, infos = env.step(dict(zip(active, actions, strict=True)))
         last.update(infos)
         for i in index:
-            if first[i] is None:
-                first[i] = first_contact(env, i)
+            if first[i] is None and infos[agents[i]]["contacts"] > 0:
+                first[i] = contact_kind(env.scene(), i)
     outcomes = []
     for i, agent in enumerate(agents):
         reached, contacts = bool(last[agent]["reached"]), int(last[agent]["contacts"])
