@@ -95,6 +95,8 @@ readme-rl: $(DEV_STAMP)
 		steps=$(MULTI4_STEPS) log_every=131072
 	mkdir -p checkpoints/ppo_multi4_neighbours && cd results/train/latest && \
 		cp $(SHIP) $(CURDIR)/checkpoints/ppo_multi4_neighbours/
+	for run in ppo_solo ppo_multi4_neighbours; do \
+		cp checkpoints/$$run/curve.png $(FIGURES)/curve_$$run.png; done
 	$(MAKE) leaderboard
 
 # Every controller on every named task (conf/leaderboard.yaml): docs/figures/leaderboard.md.

@@ -23,6 +23,7 @@ nav:
   - Reproduction: reproduction.md
   - The paper: paper.md
   - Learning: learning.md
+  - Leaderboard: learning/leaderboard.md
   - Performance: performance.md
   - Architecture: architecture.md
   - API reference:
