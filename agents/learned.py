@@ -46,7 +46,19 @@ def load(folder: str) -> tuple[Any, dict[str, np.ndarray], dict[str, Any]]:
 
 
 class LearnedController(Controller):
-    """Acts with a trained policy (see the module docstring)."""
+    """Acts with a trained policy (see the module docstring).
+
+    Args:
+        checkpoint: the checkpoint folder (``agents.checkpoint``), e.g. ``checkpoints/ppo_solo``.
+        robot: the condition's robot (a ``conf/robot`` name or dict), checked against the
+            checkpoint's speed scales.
+        sonar: the condition's sonar, checked against the checkpoint's range scale.
+        torch_threads: torch's threads; None: one, or torch's own when ``OMP_NUM_THREADS``
+            is set (``agents.torch_threads``).
+
+    Raises:
+        ConfigError: no checkpoint, one that is not data or does not fit this observation.
+    """
 
     def __init__(
         self,
