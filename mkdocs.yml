@@ -25,6 +25,7 @@ nav:
   - The paper: paper.md
   - Learning: learning.md
   - Training with MARL libraries: learning/libraries.md
+  - Leaderboard: learning/leaderboard.md
   - Performance: performance.md
   - Architecture: architecture.md
   - API reference:
