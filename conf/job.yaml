@@ -18,9 +18,10 @@ checkpoint: null                 # agent=learned: a run folder of experiments.tr
 
 seeds: 30                        # episodes of the condition (count)
 seed_offset: 0                   # episode k uses seed seed_offset + k
-chunk: null                      # seeds per job: null runs a condition's seeds in one job; a count
-                                 # splits them into jobs of that many (the sweep adds part=0,1,..),
-                                 # so that workers share the load evenly; the rows are the same
+chunk: auto                      # seeds per job (count): a count splits a condition's seeds into
+                                 # jobs of that many (the sweep adds part=0,1,..); auto: enough
+                                 # jobs to keep every worker busy (experiments/sweep.py); null:
+                                 # one job per condition. The rows are the same either way
 part: 0                          # which chunk of the seeds this job runs (set by the sweep)
 
 # Overrides of the scenario's own values; null keeps the scenario's.

@@ -13,8 +13,6 @@ defaults:
   - override hydra/launcher: forked   # one forked worker per core (hydra.launcher.n_jobs=-1;
                                       # conf/hydra/launcher/forked.yaml); or joblib, basic,
                                       # submitit_local, submitit_slurm, ray
-  - override hydra/sweeper: planned   # the basic sweeper's grid, longest checked jobs first
-                                      # (conf/hydra/sweeper/planned.yaml)
 
 name: sweep                      # results/<name>/<timestamp>_<pid>/
 reference: fuzzy                 # agent label every other agent is compared against

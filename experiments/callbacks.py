@@ -15,7 +15,6 @@ its exit status from that file.
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import json
 import logging
 import os
@@ -193,18 +192,6 @@ def report(outcome: Outcome, sweep_dir: Path) -> str:
     done = outcome.episodes["job"].nunique() if not outcome.episodes.empty else 0
     lines.append(f"{done} jobs finished, {len(outcome.failed)} failed; results in {sweep_dir}")
     return "\n".join(lines)
-
-
-AGGREGATE_IMPORTS = ("scipy.stats", "experiments.figures")
-"""The aggregate's slowest imports: the statistics and matplotlib (0.6-0.8 s together)."""
-
-
-def import_aggregate() -> None:
-    """Import ``AGGREGATE_IMPORTS``: what the forked launcher's main process does near the end
-    of a sweep (``when_idle``: once the last job has started), so that the aggregate, when the
-    last job ends, finds the modules loaded."""
-    for module in AGGREGATE_IMPORTS:
-        importlib.import_module(module)
 
 
 class Aggregate(Callback):

@@ -17,7 +17,6 @@ import contextlib
 import copy
 import dataclasses
 import gc
-import importlib
 import itertools
 import os
 import re
@@ -64,10 +63,6 @@ QUOTING = (
 
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
-
-GRID_SWEEPERS = ("basic", "planned")
-"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic sweeper, and ours
-(``conf/hydra/sweeper/planned.yaml``), which only orders the basic one's jobs."""
 
 N_JOBS = Rule(int, ge=-1)
 """The forked and joblib launchers' worker count: -1 for one per core, else at least 1 (0 is
@@ -203,7 +198,7 @@ def preflight(
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node), which raises ``ConfigError`` for bad input; then check the launcher, the results
     folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
-    Hydra flags or a sweeper other than ``GRID_SWEEPERS`` is configured. Jobs that differ only in
+    Hydra flags or a sweeper other than Hydra's basic one is configured. Jobs that differ only in
     plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
     composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
     command line, if the caller has it."""
@@ -216,7 +211,7 @@ def preflight(
     with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
-        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") not in GRID_SWEEPERS:
+        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
             return None
         if multirun:
             jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
@@ -329,19 +324,11 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 
 def _check_launcher(master: DictConfig) -> None:
     """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
-    per core; and the forked one's hooks: null, or the dotted path of a function; and its
-    ``share_seeds``: true or false."""
+    per core."""
     from experiments.pool import PARALLEL_LAUNCHERS
 
-    launcher = master.hydra.runtime.choices.get("hydra/launcher")
-    if launcher not in PARALLEL_LAUNCHERS:
+    if master.hydra.runtime.choices.get("hydra/launcher") not in PARALLEL_LAUNCHERS:
         return
-    if launcher == "forked":
-        for hook in ("when_idle", "next_job"):
-            _check_function(f"hydra.launcher.{hook}", master.hydra.launcher.get(hook))
-        share = master.hydra.launcher.get("share_seeds")
-        if not isinstance(share, bool):
-            raise ConfigError(f"hydra.launcher.share_seeds={share} must be true or false")
     n_jobs = master.hydra.launcher.get("n_jobs")
     try:
         good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0
@@ -351,21 +338,6 @@ def _check_launcher(master: DictConfig) -> None:
         raise ConfigError(
             f"hydra.launcher.n_jobs={n_jobs} must be a whole number >= 1, or -1 for one per core"
         )
-
-
-def _check_function(key: str, path: Any) -> None:
-    """``path`` is null, or ``module.function``: a callable of a module that imports."""
-    if path is None:
-        return
-    if not isinstance(path, str):
-        raise ConfigError(f"{key}={path} must be the dotted path of a function, or null")
-    module, _, name = path.rpartition(".")
-    try:
-        found = getattr(importlib.import_module(module), name) if module else None
-    except (ImportError, AttributeError) as error:
-        raise ConfigError(f"{key}={path} is not a function: {first_line(error)}") from None
-    if not callable(found):
-        raise ConfigError(f"{key}={path} is not a function: give module.function, or null")
 
 
 def _check_writable(folder: Path) -> None:

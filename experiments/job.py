@@ -23,7 +23,6 @@ callback if any job raises.
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import hashlib
 import json
@@ -31,7 +30,7 @@ import logging
 import math
 import time
 import traceback
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -40,7 +39,7 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
-from experiments import progress, sharing
+from experiments import progress
 from experiments.episode import Episode, run_episode, save_episodes
 from experiments.formats import write_atomic, write_csv, write_json
 from experiments.stats import CORRECTIONS
@@ -137,11 +136,17 @@ COUNT, INDEX = Rule(int, ge=1), Rule(int, ge=0)
 """``seeds`` and ``chunk``; ``seed_offset`` and ``part``."""
 
 
+def chunk_of(cfg: DictConfig) -> int | None:
+    """``chunk`` checked: seeds per job, or None for one job of all of them (``null``, and
+    ``auto`` outside a sweep, which replaces it with a count or leaves it)."""
+    chunk = cfg.get("chunk")
+    return None if chunk in (None, "auto") else COUNT.check(chunk, "chunk")
+
+
 def parts(cfg: DictConfig) -> int:
     """How many jobs ``chunk`` splits each condition's seeds into (1 without it)."""
-    seeds = COUNT.check(cfg.seeds, "seeds")
-    chunk = cfg.get("chunk")
-    return 1 if chunk is None else math.ceil(seeds / COUNT.check(chunk, "chunk"))
+    seeds, chunk = COUNT.check(cfg.seeds, "seeds"), chunk_of(cfg)
+    return 1 if chunk is None else math.ceil(seeds / chunk)
 
 
 def seeds_of(cfg: DictConfig) -> range:
@@ -149,7 +154,7 @@ def seeds_of(cfg: DictConfig) -> range:
     the ``part``-th run of ``chunk`` of them; each key checked first."""
     count = parts(cfg)
     seeds, offset = cfg.seeds, INDEX.check(cfg.seed_offset, "seed_offset")
-    part, chunk = INDEX.check(cfg.get("part", 0), "part"), cfg.get("chunk") or seeds
+    part, chunk = INDEX.check(cfg.get("part", 0), "part"), chunk_of(cfg) or seeds
     if part >= count:
         raise ConfigError(
             f"part={part} is past the last of the {count} chunks of seeds={seeds} by "
@@ -197,52 +202,33 @@ def condition(env) -> dict[str, Any]:
     }
 
 
-@contextlib.contextmanager
-def episode_runner(
-    cfg: DictConfig | dict[str, Any], frames: list | None = None
-) -> Iterator[Callable[[int], tuple[list[dict[str, Any]], Episode]]]:
-    """``run(k)``: the rows and the episode of the condition's k-th seed (``seeds_of``), all
-    from one environment and one controller per robot, made here; ``frames`` (a list) gets the
-    rendered frames of k = 0. ``cfg`` may be the resolved config as plain containers (what
-    ``run_episodes`` hands the workers that share a job's episodes)."""
-    cfg = cfg if isinstance(cfg, DictConfig) else OmegaConf.create(cfg)
-    seeds = seeds_of(cfg)
-    env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
-    try:
-        controllers = make_controllers(cfg, len(env.possible_agents))
-        reading = cfg.get("reading", {}).get("name", "")
-
-        def run(k: int) -> tuple[list[dict[str, Any]], Episode]:
-            episode = run_episode(env, controllers, seeds[k], frames=frames if k == 0 else None)
-            head = {**condition(env), "reading": reading, "variant": cfg.get("variant") or ""}
-            head["agent"] = cfg.agent.label
-            return [{**head, **row} for row in episode.rows], episode
-
-        yield run
-    finally:
-        env.close()
-
-
 def run_episodes(
     cfg: DictConfig,
     frames: list | None = None,
     on_episode: Callable[[int, int], None] | None = None,
 ) -> tuple[pd.DataFrame, list[Episode]]:
-    """Run the condition's episodes; its rows (sorted) and its episodes in seed order.
+    """Run the condition's episodes (``seeds_of``), all with one environment and one controller
+    per robot; its rows (sorted) and its episodes in seed order.
 
     With ``frames`` (a list) the first episode's rendered frames are appended to it.
-    ``on_episode(done, total)`` is called after each episode. In a sweep on forked workers,
-    workers with no job left may run some of the episodes (``experiments.sharing``): the same
-    rows and episodes.
+    ``on_episode(done, total)`` is called after each episode.
     """
-    count = len(seeds_of(cfg))
-    if frames is None:  # the resolved config: what another worker can build the same run from
-        recipe = (episode_runner, (OmegaConf.to_container(cfg, resolve=True),))
-    else:
-        recipe = (episode_runner, (cfg, frames))
-    results = sharing.map_shared(recipe, count, on_episode, share=frames is None)
-    rows = [row for episode_rows, _ in results for row in episode_rows]
-    return sort_rows(pd.DataFrame(rows)), [episode for _, episode in results]
+    seeds = seeds_of(cfg)
+    env = make_env(cfg, render_mode="rgb_array" if frames is not None else None)
+    try:
+        controllers = make_controllers(cfg, len(env.possible_agents))
+        reading = cfg.get("reading", {}).get("name", "")
+        rows, episodes = [], []
+        for k, seed in enumerate(seeds):
+            episode = run_episode(env, controllers, seed, frames=frames if k == 0 else None)
+            head = {**condition(env), "reading": reading, "variant": cfg.get("variant") or ""}
+            rows += [{**head, "agent": cfg.agent.label, **row} for row in episode.rows]
+            episodes.append(episode)
+            if on_episode is not None:
+                on_episode(k + 1, len(seeds))
+    finally:
+        env.close()
+    return sort_rows(pd.DataFrame(rows)), episodes
 
 
 def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:

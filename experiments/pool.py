@@ -1,12 +1,11 @@
 """Forked worker processes: how a sweep runs its jobs, and draws its figures, on every core.
 
 A process forked from the sweep's main process starts with everything the main process holds:
-the modules it imported, the kernels the checks loaded and the data it gathered. The sweep's
+the modules it imported, the kernels the checks loaded and the data it gathered. The forked
 launcher (``hydra/launcher=forked``, ``hydra_plugins/sur_launcher``) forks its workers once the
 checks have run, so that no worker imports the project again or is sent anything but the index
 of its next job; the aggregate draws the figures the same way, each worker finding the episodes
-in its memory. A spawned worker (loky's, the joblib launcher's) starts a new interpreter instead
-and spends 1.6 s of CPU on imports and kernels before its first job.
+in its memory.
 
 ``fork_map`` is a small pool of its own, not ``concurrent.futures``': no thread runs in the
 main process (a fork copies no thread, and a lock one held would stay locked in the child), a
@@ -18,13 +17,11 @@ and Windows cannot fork. Elsewhere ``fork_map`` runs everything in the calling p
 from __future__ import annotations
 
 import ctypes
-import logging
 import multiprocessing
 import os
 import signal
 import sys
-import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any, TypeVar
@@ -33,20 +30,17 @@ from omegaconf import DictConfig, OmegaConf
 
 from experiments import interrupts
 
-log = logging.getLogger(__name__)
-
 T = TypeVar("T")
 R = TypeVar("R")
-
-Pick = Callable[[Sequence[int], Mapping[int, float], Mapping[int, float]], int]
-"""Which waiting item starts next, given the waiting items' indices, how long each ended item
-took and how long each running one has run (s)."""
 
 FORKS = sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
 """Whether ``fork_map`` forks on this platform (see the module's doc)."""
 
 PARALLEL_LAUNCHERS = ("forked", "joblib")
-"""Launchers whose ``n_jobs`` workers run on this machine."""
+"""Launchers that run ``hydra.launcher.n_jobs`` workers on the sweep's own machine."""
+
+ONE_PER_CORE = ("ray",)
+"""Launchers that run one job per core of the sweep's own machine (a Ray started there)."""
 
 PR_SET_PDEATHSIG = 1
 """prctl(2) option: the signal the kernel sends a process when the thread that forked it ends."""
@@ -71,10 +65,13 @@ def cores(n_jobs: int) -> int:
 
 
 def workers(master: DictConfig) -> int:
-    """How many forked workers the sweep whose master config is ``master`` runs its jobs in:
-    the forked launcher's ``n_jobs``; 1 for another launcher, or a value ``cli.preflight``
-    refuses."""
-    if OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher") != "forked":
+    """How many jobs of the sweep whose master config is ``master`` run at once on its own
+    machine: the forked or joblib launcher's ``n_jobs``, one per core on Ray; 1 for the basic
+    launcher, submitit (a process per job), or a value ``cli.preflight`` refuses."""
+    launcher = OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher")
+    if launcher in ONE_PER_CORE:
+        return cores(-1)
+    if launcher not in PARALLEL_LAUNCHERS:
         return 1
     n_jobs = OmegaConf.select(master, "hydra.launcher.n_jobs")
     if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
@@ -82,80 +79,41 @@ def workers(master: DictConfig) -> int:
     return cores(n_jobs)
 
 
-def fork_map(
-    function: Callable[[T], R],
-    items: Sequence[T],
-    workers: int,
-    idle: Callable[[], None] | None = None,
-    pick: Pick | None = None,
-    share: Callable[[T], None] | None = None,
-) -> list[R]:
+def fork_map(function: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:
     """``[function(item) for item in items]``, run by up to ``workers`` processes forked from
-    this one, each taking the next item when it ends one: the first waiting one, or the one
-    ``pick`` chooses from what the items that ended took.
+    this one, each taking the next waiting item when it ends one.
 
     ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
     results and the items' indices. An exception of ``function`` is raised here, the first one
-    met; a worker that dies raises ``WorkerDied``. ``idle`` runs in this process once fewer
-    items are left than ``workers``, on the core a worker leaves free, or, with ``share``, once
-    no item is waiting (a warning if it fails). With ``share``, a worker that finds no item
-    waiting is not stopped while items run: it calls ``share(item)`` for each running item it
-    has not shared yet, the one started last first (``experiments.sharing``: it runs part of
-    that item's work); what ``share`` returns is dropped, what it raises is raised here.
-    Workers ignore Ctrl-C, and die with this process; interrupted (Ctrl-C reaches its wait even
-    inside ``interrupts.held``) or failing, it ends them before it raises. With one worker, one
-    item and no ``share``, or no fork (``FORKS``), everything runs here, in order, and ``idle``
-    is not called."""
-    if workers <= 1 or (len(items) <= 1 and share is None) or not FORKS:
+    met; a worker that dies raises ``WorkerDied``. Workers ignore Ctrl-C, and die with this
+    process; interrupted (Ctrl-C reaches its wait even inside ``interrupts.held``) or failing,
+    it ends them before it raises. With one worker or one item, or no fork (``FORKS``),
+    everything runs here, in order."""
+    if workers <= 1 or len(items) <= 1 or not FORKS:
         return [function(item) for item in items]
     results: list[Any] = [None] * len(items)
-    waiting = list(range(len(items)))
-    started: dict[int, float] = {}
-    took: dict[int, float] = {}
+    waiting = iter(range(len(items)))
     busy: dict[Connection, BaseProcess] = {}
     forked: list[BaseProcess] = []
-    sharing: dict[Connection, int] = {}  # worker -> the running item it shares
-    shared: set[tuple[Connection, int]] = set()
 
     def start(conn: Connection) -> None:
-        """Give the worker of ``conn`` its next item, a running item to share, or a stop."""
-        if not waiting:
-            running = [i for i in reversed(started) if i not in took and (conn, i) not in shared]
-            if share is not None and running:
-                sharing[conn] = running[0]
-                shared.add((conn, running[0]))
-                _send(conn, (running[0], True), busy)
-                return
-            _send(conn, None, busy)
+        """Give the worker of ``conn`` its next item, or a stop."""
+        index = next(waiting, None)
+        _send(conn, index, busy)
+        if index is None:
             del busy[conn]
-            return
-        now = time.monotonic()
-        running = {i: now - t for i, t in started.items() if i not in took}
-        index = waiting[0] if pick is None else pick(tuple(waiting), dict(took), running)
-        waiting.remove(index)
-        started[index] = now
-        _send(conn, (index, False), busy)
 
     try:
-        count = workers if share is not None else min(workers, len(items))
-        _fork(function, share, items, count, busy, forked)
+        _fork(function, items, min(workers, len(items)), busy, forked)
         with interrupts.let_through():
             for conn in list(busy):
                 start(conn)
             while busy:
-                if idle is not None and (
-                    not waiting if share else len(waiting) + len(busy) < workers
-                ):
-                    _run_idle(idle)
-                    idle = None
-                    interrupts.checkpoint()  # a Ctrl-C lost in a finalizer the imports ran
                 for conn in wait(list(busy)):
                     index, failed, value = _receive(conn, busy)
                     if failed:
                         raise value
-                    if sharing.pop(conn, None) is None:
-                        took[index] = time.monotonic() - started[index]
-                        results[index] = value
+                    results[index] = value
                     start(conn)
     except BaseException:
         _end(forked)
@@ -167,7 +125,6 @@ def fork_map(
 
 def _fork(
     function: Callable[[Any], Any],
-    share: Callable[[Any], Any] | None,
     items: Sequence[Any],
     count: int,
     busy: dict[Connection, BaseProcess],
@@ -181,7 +138,7 @@ def _fork(
         for _ in range(count):
             conn, child_end = context.Pipe()
             inherited = list(busy)  # the pipes of earlier workers, which this one closes
-            args = (function, share, items, child_end, inherited, os.getpid())
+            args = (function, items, child_end, inherited, os.getpid())
             process = context.Process(target=_serve, args=args, name="sur-worker")
             process.start()
             forked.append(process)
@@ -193,14 +150,12 @@ def _fork(
 
 def _serve(
     function: Callable[[Any], Any],
-    share: Callable[[Any], Any] | None,
     items: Sequence[Any],
     conn: Connection,
     inherited: list[Connection],
     parent: int,
 ) -> None:
-    """A worker's life: ``(index, whether to share it)`` in, ``(index, failed, result or
-    error)`` out, until None."""
+    """A worker's life: an index in, ``(index, failed, result or error)`` out, until None."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
@@ -208,10 +163,9 @@ def _serve(
         os._exit(1)
     for other in inherited:
         other.close()
-    while (task := conn.recv()) is not None:
-        index, sharing = task
+    while (index := conn.recv()) is not None:
         try:
-            message = (index, False, (share if sharing else function)(items[index]))
+            message = (index, False, function(items[index]))
         except BaseException as error:  # SystemExit too: raised in the main process, as there
             message = (index, True, error)
         try:
@@ -221,13 +175,10 @@ def _serve(
             conn.send((index, True, RuntimeError(f"{why}: {type(error).__name__}: {error}")))
 
 
-def _send(
-    conn: Connection, task: tuple[int, bool] | None, busy: dict[Connection, BaseProcess]
-) -> None:
-    """Give the worker of ``conn`` its ``task``: an item's index and whether to share it (a
-    running item) or run it; None: stop."""
+def _send(conn: Connection, index: int | None, busy: dict[Connection, BaseProcess]) -> None:
+    """Give the worker of ``conn`` item ``index`` to run; None: stop."""
     try:
-        conn.send(task)
+        conn.send(index)
     except OSError:
         raise WorkerDied(_death(busy[conn])) from None
 
@@ -250,14 +201,6 @@ def _death(process: BaseProcess) -> str:
     else:
         how = f"exit status {code}"
     return f"a worker process (pid {process.pid}) ended without its result: {how}"
-
-
-def _run_idle(idle: Callable[[], None]) -> None:
-    """Call ``idle``; a warning, not the end of the jobs, if it fails."""
-    try:
-        idle()
-    except Exception as error:
-        log.warning("the idle work failed, the jobs go on: %s: %s", type(error).__name__, error)
 
 
 def _end(forked: list[BaseProcess]) -> None:

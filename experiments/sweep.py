@@ -10,11 +10,11 @@ Before Hydra launches anything, every job's config is composed and its environme
 controller built once (``cli.preflight``), and ``reference`` must name one of the sweep's
 agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
 to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
-files. Each Hydra job is one condition (``job.run_job``) and runs in the launcher's workers: by
-default processes forked from this one once the checks have run, one per core
-(``hydra/launcher=forked``, ``experiments.pool``), which start with everything the checks
-loaded; or ``hydra/launcher=joblib|basic|submitit_local|submitit_slurm|ray``. A worker on this
-machine exits within a second once the sweep's main process is gone. Results go to
+files. Each Hydra job is one condition, or one chunk of a condition's seeds (``chunked``), and
+runs ``job.run_job`` in the launcher's workers: by default processes forked from this one once
+the checks have run, one per core (``hydra/launcher=forked``, ``experiments.pool``); or
+``hydra/launcher=joblib|basic|submitit_local|submitit_slurm|ray``. A worker on the sweep's own
+host exits within a second once the sweep's main process is gone. Results go to
 ``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
 Exit status: 0, 1 if a job failed (the tables hold the others) or a worker was killed (no
 tables; with the command that resumes the sweep), 2 for bad input, 130 after Ctrl-C (with
@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import math
 import os
 import socket
 import sys
@@ -34,9 +35,10 @@ from pathlib import Path
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig, open_dict
+from hydra.types import RunMode
+from omegaconf import DictConfig, OmegaConf, open_dict
 
-from experiments import callbacks, cli, interrupts, job, pool, progress, schedule
+from experiments import callbacks, cli, interrupts, job, pool, progress
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -45,10 +47,15 @@ cli.register_resolvers()
 
 MAIN_PID = "SUR_SWEEP_MAIN"
 """Environment variable ``<host>:<pid>`` of the sweep's main process, set by ``launch`` and so
-inherited by every worker process it starts on this machine."""
+inherited by every worker process it starts on its own host."""
 
 WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
+
+JOBS_PER_WORKER = 4
+"""With ``chunk=auto``, a sweep of fewer conditions than this many per worker splits each
+condition's seeds into chunks to make that many jobs: a worker that ends one finds another
+waiting until near the end, so that none idles long while the last jobs run."""
 
 
 def run_one(cfg: DictConfig) -> None:
@@ -66,10 +73,10 @@ def run_one(cfg: DictConfig) -> None:
 
 
 def exit_with_sweep() -> None:
-    """In a worker process on the sweep's machine (forked, joblib, submitit_local, a local
+    """In a worker process on the sweep's own host (forked, joblib, submitit_local, a local
     Ray), end the process within a second once the sweep's main process is gone (``kill -9``),
     instead of running the queued jobs and idling. Jobs in the main process itself, or on another
-    machine (SLURM, a Ray cluster), are left alone."""
+    host (SLURM, a Ray cluster), are left alone."""
     host, _, pid = os.environ.get(MAIN_PID, "").rpartition(":")
     if not pid.isdigit() or host != socket.gethostname() or int(pid) == os.getpid():
         return
@@ -102,12 +109,6 @@ def alive(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
 
 
-def check(cfg: DictConfig, built: set[str] | None = None) -> None:
-    """What ``preflight`` runs for each job: ``job.check``, a dry build of its env and agent
-    (each distinct one once, given the set ``built`` shared by the sweep's jobs)."""
-    job.check(cfg, built)
-
-
 def check_reference(plan: cli.Plan, argv: list[str]) -> None:
     """``reference=`` given on the command line must be the label of an agent of the sweep.
     Left at its default and absent from a sweep of several agents, it only costs the
@@ -124,14 +125,40 @@ def check_reference(plan: cli.Plan, argv: list[str]) -> None:
 
 
 def chunked(argv: list[str], master: DictConfig) -> list[str]:
-    """``argv`` with the sweep ``part=0,1,..`` added when ``chunk=`` (in the sweep's master
-    config) splits each condition's seeds into several jobs (and ``part`` is not given
-    already, as in a resume command)."""
+    """``argv`` with ``part=0,1,..`` added (and the ``chunk=`` chosen) when each condition's
+    seeds are split into several jobs: by ``chunk=`` given, or by ``auto_chunk``. Resuming a
+    sweep folder keeps the chunks it was run with; ``part=`` given (a resume command) is kept."""
     overrides = cli.overrides_of(argv) or []
     if any(arg.split("=", 1)[0] == "part" for arg in overrides):
         return argv
-    count = job.parts(master)
+    chunk = master.get("chunk")
+    if chunk == "auto":
+        record = Path(master.hydra.sweep.dir) / "multirun.yaml"
+        if record.is_file():  # resumed: the chunks of its first run, whatever the workers now
+            task = OmegaConf.load(record).hydra.overrides.task
+            return [*argv, *(o for o in task if o.split("=", 1)[0] in ("chunk", "part"))]
+        chunk = auto_chunk(master, overrides)
+        if chunk is None:
+            return argv
+        argv = [*(arg for arg in argv if arg.split("=", 1)[0] != "chunk"), f"chunk={chunk}"]
+    count = job.parts(OmegaConf.create({"seeds": master.seeds, "chunk": chunk}))
     return [*argv, f"part={','.join(map(str, range(count)))}"] if count > 1 else argv
+
+
+def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
+    """Seeds per job for ``chunk=auto``: enough jobs for ``JOBS_PER_WORKER`` per worker of the
+    launcher (``pool.workers``), each condition's seeds split alike; None (one job per
+    condition) when the grid has that many conditions already, for one worker, for a swept
+    ``seeds=`` and for a sweeper other than Hydra's basic one."""
+    workers = pool.workers(master)
+    basic = master.hydra.runtime.choices.get("hydra/sweeper") == "basic"
+    if workers <= 1 or not basic or master.hydra.mode != RunMode.MULTIRUN:
+        return None
+    jobs = cli.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
+    if jobs is None or len({o for j in jobs for o in j if o.startswith("seeds=")}) > 1:
+        return None
+    parts = math.ceil(JOBS_PER_WORKER * workers / len(jobs))
+    return math.ceil(job.COUNT.check(master.seeds, "seeds") / parts) if parts > 1 else None
 
 
 def launch(config_name: str, argv: list[str]) -> int:
@@ -142,10 +169,9 @@ def launch(config_name: str, argv: list[str]) -> int:
     overrides = cli.overrides_of(argv)
     master = None if overrides is None else cli.master_config(config_name, overrides)
     argv = argv if master is None else chunked(argv, master)
-    plan = cli.preflight(config_name, argv, functools.partial(check, built=set()), master)
+    plan = cli.preflight(config_name, argv, functools.partial(job.check, built=set()), master)
     if plan is not None:
         check_reference(plan, argv)
-    schedule.remember([] if plan is None else plan.jobs)
     if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
         argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")
     sys.argv[1:] = argv  # what hydra.main reads

@@ -34,7 +34,7 @@ TINY = ["seeds=2", "env.max_time_s=20"]
 def preflight_error(*argv: str, config: str = "sweep") -> str:
     """The one-line message of the error ``preflight`` raises for ``argv``."""
     with pytest.raises(cli.BAD_INPUT_ERRORS) as caught:
-        cli.preflight(config, list(argv), sweep.check)
+        cli.preflight(config, list(argv), job.check)
     message = cli.one_line(caught.value)
     assert "\n" not in message
     return message
@@ -57,10 +57,8 @@ def preflight_error(*argv: str, config: str = "sweep") -> str:
         (["robots=1000000", "scenario=multi"], ["robots=1000000"]),
         (["hydra.launcher.n_jobs=0"], ["hydra.launcher.n_jobs=0", "or -1"]),
         (["hydra.launcher.n_jobs=abc"], ["hydra.launcher.n_jobs=abc"]),
-        (["hydra.launcher.next_job=no.such.pacer"], ["next_job=no.such.pacer", "No module named"]),
-        (["hydra.launcher.when_idle=os"], ["when_idle=os", "give module.function"]),
-        (["hydra.launcher.when_idle=[1]"], ["when_idle=[1]", "dotted path of a function"]),
-        (["hydra.launcher.share_seeds=maybe"], ["share_seeds=maybe", "true or false"]),
+        (["chunk=0"], ["chunk=0"]),
+        (["chunk=many"], ["chunk='many'"]),
     ],
 )
 def test_bad_values_stop_the_sweep_before_anything_is_built(argv, words):
@@ -75,7 +73,7 @@ def test_a_bad_value_for_a_single_run_is_named_without_a_job(tmp_path):
 
 
 def plan_of(*argv: str) -> cli.Plan:
-    return cli.preflight("sweep", list(argv), sweep.check)
+    return cli.preflight("sweep", list(argv), job.check)
 
 
 def test_reference_must_name_an_agent_of_the_sweep():
@@ -232,14 +230,17 @@ def default_sigint() -> None:
 
 
 @pytest.mark.parametrize(
-    "launcher",
+    ("launcher", "jobs"),
     [
-        [*TINY, "hydra/launcher=basic"],
-        ["seeds=4", "env.max_time_s=60", "hydra.launcher.n_jobs=2"],  # forked workers, long jobs
+        ([*TINY, "hydra/launcher=basic"], 4),
+        # forked workers, long jobs; each condition in 2 chunks (chunk=auto)
+        (["seeds=4", "env.max_time_s=60", "hydra.launcher.n_jobs=2"], 8),
     ],
     ids=["basic", "forked"],
 )
-def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_path, launcher):
+def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(
+    tmp_path, launcher, jobs
+):
     args = [*launcher, "obstacles=10,20"]
     env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}
     process = subprocess.Popen(
@@ -262,13 +263,13 @@ def test_ctrl_c_prints_the_resume_command_exits_130_and_records_no_failure(tmp_p
     assert process.returncode == 130, err
     assert "Traceback" not in err
     line = err.strip().splitlines()[-1]
-    assert line.startswith("interrupted: ") and " of 4 jobs finished in " in line
+    assert line.startswith("interrupted: ") and f" of {jobs} jobs finished in " in line
     assert not list(tmp_path.glob("results/**/failed.json"))
     command = shlex.split(line.split("resume with: ", 1)[1])
     assert command[:3] == ["python", "-m", "experiments.sweep"]
     resumed = entry(tmp_path, *command[3:])
     assert resumed.returncode == 0, resumed.stderr
-    assert "4 jobs finished, 0 failed" in resumed.stdout
+    assert f"{jobs} jobs finished, 0 failed" in resumed.stdout
 
 
 def test_no_worker_outlives_a_killed_sweep_by_more_than_10_s(tmp_path):

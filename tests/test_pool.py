@@ -12,12 +12,11 @@ import threading
 import time
 
 import pytest
-from hydra.utils import get_method
 from hydra_plugins.hydra_joblib_launcher.joblib_launcher import JoblibLauncher
 from joblib import cpu_count
 from omegaconf import OmegaConf
 
-from experiments import callbacks, cli, pool
+from experiments import cli, pool
 from experiments.sweep import alive
 from hydra_plugins.sur_launcher.forked_launcher import ForkedLauncher
 
@@ -49,23 +48,6 @@ def test_a_worker_takes_the_next_item_when_it_ends_one():
 
 
 @forks
-def test_pick_chooses_each_next_item_given_the_times_so_far():
-    calls = []
-
-    def pick(waiting, took, running):
-        calls.append((tuple(waiting), dict(took), dict(running)))
-        return waiting[-1]
-
-    pool.fork_map(time.sleep, [0.0, 0.0, 0.0, 0.3], workers=2, pick=pick)
-    assert [waiting[-1] for waiting, _, _ in calls] == [3, 2, 1, 0]
-    assert calls[0][1:] == ({}, {}) and set(calls[1][2]) == {3}  # 3 runs when 2 is picked
-    _, took, running = calls[-1]
-    assert set(took) | set(running) == {1, 2, 3} and took  # one ended before the last pick
-    assert all(seconds >= 0 for seconds in [*took.values(), *running.values()])
-    assert took.get(3, 0.3) >= 0.3  # a sleep of 0.3 s took at least that
-
-
-@forks
 def test_the_function_and_items_are_not_pickled():
     lock = threading.Lock()  # cannot be pickled; a fork copies it
     results = pool.fork_map(lambda item: (lock.locked(), item[1]), [(lock, 1), (lock, 2)], 2)
@@ -82,48 +64,6 @@ def test_workers_leave_ctrl_c_to_the_main_process():
         signal.signal(signal.SIGINT, before)
     assert handlers == [signal.SIG_IGN, signal.SIG_IGN]
     assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])  # not held back
-
-
-@forks
-def test_idle_runs_once_when_fewer_items_are_left_than_workers(tmp_path):
-    def work(seconds: float) -> None:
-        time.sleep(seconds)
-        (tmp_path / f"{os.getpid()}_{time.monotonic_ns()}").touch()
-
-    ended_at_idle = []
-    pool.fork_map(
-        work, [0.3, 0.3, 0.3], 2, idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path)))
-    )
-    assert len(ended_at_idle) == 1 and ended_at_idle[0] >= 2  # 1 left for 2 workers
-    ended_at_idle.clear()
-    pool.fork_map(work, [3.0, 3.0], 3, idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))))
-    assert ended_at_idle == [3]  # a core free from the start: before any of these two ended
-    ended_at_idle.clear()
-    shared = []
-    pool.fork_map(
-        work,
-        [0.2, 1.0, 1.0],
-        2,
-        idle=lambda: ended_at_idle.append(len(os.listdir(tmp_path))),
-        share=shared.append,
-    )
-    assert ended_at_idle == [6]  # with share: once the last item has started (5 + 1 ended)
-    assert shared == []  # share runs in the workers: this list is their copy
-
-
-@forks
-def test_a_failing_idle_is_a_warning_and_the_items_go_on(caplog):
-    def broken() -> None:
-        raise ImportError("no such module")
-
-    def nap(seconds: float) -> float:
-        time.sleep(seconds)
-        return seconds
-
-    # The last item still runs when the first two have ended: idle has its moment. (Three
-    # instant items could all end before the main process looks, and idle would not run.)
-    assert pool.fork_map(nap, [0.2, 0.2, 1.0], 2, idle=broken) == [0.2, 0.2, 1.0]
-    assert "the idle work failed, the jobs go on: ImportError: no such module" in caplog.text
 
 
 @forks
@@ -191,23 +131,10 @@ def test_workers_die_with_the_main_process(tmp_path):
         main.kill()
 
 
-@forks
-def test_an_interrupted_main_process_ends_running_workers_at_once():
-    def interrupt() -> None:
-        raise KeyboardInterrupt
-
-    start = time.monotonic()
-    with pytest.raises(KeyboardInterrupt):
-        pool.fork_map(time.sleep, [60, 60, 60], workers=4, idle=interrupt)
-    assert time.monotonic() - start < 30 and not multiprocessing.active_children()
-
-
 def test_one_worker_or_no_fork_runs_everything_here_in_order(monkeypatch):
-    idle = []
-    assert pool.fork_map(pid_after, [0, 0], 1, idle=lambda: idle.append(1)) == [os.getpid()] * 2
+    assert pool.fork_map(pid_after, [0, 0], 1) == [os.getpid()] * 2
     monkeypatch.setattr(pool, "FORKS", False)
     assert pool.fork_map(pid_after, [0, 0, 0], 2) == [os.getpid()] * 3
-    assert idle == []
 
 
 @pytest.mark.parametrize(
@@ -215,19 +142,14 @@ def test_one_worker_or_no_fork_runs_everything_here_in_order(monkeypatch):
     [
         ([], cpu_count()),  # the default: forked, one per core
         (["hydra.launcher.n_jobs=2"], 2),
-        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=3"], 1),  # its own, spawned
+        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=3"], 3),
         (["hydra/launcher=basic"], 1),
-        (["hydra/launcher=submitit_local"], 1),
+        (["hydra/launcher=submitit_local"], 1),  # a process per job
+        (["hydra.launcher.n_jobs=0"], 1),  # refused by the checks
     ],
 )
 def test_the_sweeps_worker_count_is_its_launchers(overrides, count):
     assert pool.workers(master(*overrides)) == count
-
-
-def test_the_forked_launcher_imports_the_aggregates_modules_near_the_end():
-    launcher = master().hydra.launcher
-    assert launcher.n_jobs == -1
-    assert get_method(launcher.when_idle) is callbacks.import_aggregate
 
 
 def test_where_nothing_forks_the_launcher_hands_the_jobs_to_joblib(monkeypatch):

@@ -17,7 +17,8 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import job, progress, tables
+from experiments import cli, job, progress, tables
+from experiments import sweep as sweep_module
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
@@ -188,7 +189,8 @@ def test_a_killed_worker_stops_the_sweep_with_one_line_and_the_resume_command(tm
     assert "Traceback" not in done.stderr
     line = done.stderr.strip().splitlines()[-1]
     assert line.startswith("error: a worker process (pid ") and "killed by SIGKILL" in line
-    assert " of 2 jobs finished in " in line and "resume with: python -m experiments.sweep" in line
+    assert " of 4 jobs finished in " in line  # 2 conditions, each in 2 chunks (chunk=auto)
+    assert "resume with: python -m experiments.sweep" in line
 
 
 @pytest.mark.slow
@@ -224,6 +226,40 @@ def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
     assert max(len(run) for run in runs) - min(len(run) for run in runs) <= chunk - 1
     with pytest.raises(ConfigError, match="is past the last"):
         job.seeds_of(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
+
+
+def chunked(*argv: str) -> list[str]:
+    """What the sweep adds to ``argv`` for its chunks of seeds."""
+    master = cli.master_config("sweep", list(argv))
+    return [arg for arg in sweep_module.chunked(list(argv), master) if arg not in argv]
+
+
+@pytest.mark.parametrize(
+    ("argv", "added"),
+    [
+        (["agent=fuzzy", "obstacles=30"], ["chunk=4", "part=0,1,2,3,4,5,6,7"]),  # 1 job -> 8
+        (["obstacles=20,30"], ["chunk=15", "part=0,1"]),  # 4 conditions -> 8 jobs
+        (["obstacles=10,20,30,40"], []),  # 8 conditions: enough jobs already
+        (["obstacles=30", "seeds=5"], ["chunk=2", "part=0,1,2"]),  # no job of no seed
+        (["obstacles=30", "seeds=10,20"], []),  # a swept seeds=: one job per condition
+        (["obstacles=30", "chunk=null"], []),
+        (["obstacles=30", "chunk=auto"], ["chunk=8", "part=0,1,2,3"]),
+        (["obstacles=30", "chunk=12"], ["part=0,1,2"]),
+    ],
+)
+def test_auto_chunks_give_every_worker_jobs_to_the_end(argv, added):
+    assert chunked(*argv, "hydra.launcher.n_jobs=2") == added
+    alone = added if "chunk=12" in argv else []  # one worker: chunks only when asked for
+    assert chunked(*argv, "hydra.launcher.n_jobs=1") == alone
+    assert chunked(*argv, "hydra/launcher=basic") == alone
+
+
+def test_a_resumed_sweep_keeps_its_chunks_whatever_the_workers_now(tmp_path):
+    task = ["obstacles=30", "chunk=15", "part=0,1"]
+    OmegaConf.save({"hydra": {"overrides": {"task": task}}}, tmp_path / "multirun.yaml")
+    resume = ["obstacles=30", f"hydra.sweep.dir={tmp_path}"]
+    assert chunked(*resume, "hydra.launcher.n_jobs=4") == ["chunk=15", "part=0,1"]
+    assert chunked(*task, f"hydra.sweep.dir={tmp_path}") == []  # the resume command's own
 
 
 def test_agent_and_other_overrides_keep_conditions_apart():

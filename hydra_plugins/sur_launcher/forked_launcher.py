@@ -3,13 +3,9 @@
 With ``hydra/launcher=forked`` each job runs as Hydra's basic launcher runs it (its config
 composed with its overrides, then ``run_job``), in one of ``n_jobs`` processes forked once the
 sweep's checks have run (``experiments.pool.fork_map``): a worker starts with every module,
-kernel and config the main process holds, and takes a job when it ends one: the first waiting,
-or the one ``next_job`` (given the batch) picks. With ``share_seeds`` a worker left without a
-job runs episodes of a running one (``experiments.sharing``) instead of waiting, and the main
-process calls ``when_idle`` once the last job has started; without, once a core is free (fewer
-jobs left than workers).
-Where the platform does not fork (not Linux), Hydra's joblib launcher runs the jobs, with the
-same ``n_jobs``.
+kernel and config the main process holds, and takes the next job when it ends one. Where the
+platform does not fork (not Linux), Hydra's joblib launcher runs the jobs, with the same
+``n_jobs``.
 
 Hydra's plugin scan imports this module in every Hydra process of the environment, so the
 project's own modules are imported only when the launcher runs.
@@ -17,16 +13,13 @@ project's own modules are imported only when the launcher runs.
 
 from __future__ import annotations
 
-import contextlib
 import logging
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 from hydra.core.utils import JobReturn, configure_log, filter_overrides, run_job, setup_globals
 from hydra.plugins.launcher import Launcher
 from hydra.types import HydraContext, TaskFunction
-from hydra.utils import get_method
 from omegaconf import DictConfig, open_dict
 
 log = logging.getLogger(__name__)
@@ -35,17 +28,8 @@ log = logging.getLogger(__name__)
 class ForkedLauncher(Launcher):
     """Runs a batch of jobs on ``n_jobs`` forked workers (-1: one per core)."""
 
-    def __init__(
-        self,
-        n_jobs: int = -1,
-        when_idle: str | None = None,
-        next_job: str | None = None,
-        share_seeds: bool = True,
-    ) -> None:
-        self.n_jobs, self.when_idle, self.next_job = n_jobs, when_idle, next_job
-        self.share_seeds = share_seeds
-        self.board: Any = None  # the batch's experiments.sharing.Board, while it runs
-        self.first_idx = 0
+    def __init__(self, n_jobs: int = -1) -> None:
+        self.n_jobs = n_jobs
         self.config: DictConfig | None = None
         self.hydra_context: HydraContext | None = None
         self.task_function: TaskFunction | None = None
@@ -58,11 +42,9 @@ class ForkedLauncher(Launcher):
     def launch(
         self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int
     ) -> Sequence[JobReturn]:
-        from experiments import pool, sharing
+        from experiments import pool
 
-        workers = pool.cores(self.n_jobs)
-        share = self.share_seeds and workers > 1 and pool.FORKS
-        workers = workers if share else min(workers, len(job_overrides))
+        workers = min(pool.cores(self.n_jobs), len(job_overrides))
         if workers > 1 and not pool.FORKS:
             return self._joblib(job_overrides, initial_job_idx)
         setup_globals()
@@ -74,18 +56,9 @@ class ForkedLauncher(Launcher):
         jobs = list(enumerate(map(list, job_overrides), start=initial_job_idx))
         for idx, overrides in jobs:
             log.info(f"\t#{idx} : {' '.join(filter_overrides(overrides))}")
-        idle = get_method(self.when_idle) if self.when_idle else None
-        pick = get_method(self.next_job)(job_overrides) if self.next_job else None
-        if share:
-            self.board, self.first_idx = sharing.Board(len(jobs)), initial_job_idx
         try:
-            return pool.fork_map(
-                self._run, jobs, workers, idle, pick, self._share if share else None
-            )
+            return pool.fork_map(self._run, jobs, workers)
         finally:  # jobs run here log to their own files: back to the main process's logging
-            if self.board is not None:
-                self.board.remove()
-                self.board = None
             configure_log(self.config.hydra.hydra_logging, self.config.hydra.verbose)
 
     def _joblib(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int):
@@ -109,25 +82,10 @@ class ForkedLauncher(Launcher):
         with open_dict(sweep_config):
             sweep_config.hydra.job.id = idx
             sweep_config.hydra.job.num = idx
-        with self._owned(idx):
-            return run_job(
-                hydra_context=self.hydra_context,
-                task_function=self.task_function,
-                config=sweep_config,
-                job_dir_key="hydra.sweep.dir",
-                job_subdir_key="hydra.sweep.subdir",
-            )
-
-    def _owned(self, idx: int) -> contextlib.AbstractContextManager:
-        """Where the batch shares seeds: job ``idx`` runs as its slot's owner."""
-        if self.board is None:
-            return contextlib.nullcontext()
-        from experiments import sharing
-
-        return sharing.owned(self.board, idx - self.first_idx)
-
-    def _share(self, job: tuple[int, list[str]]) -> None:
-        """In a worker with no job left: run episodes of job ``job``, which another runs."""
-        from experiments import sharing
-
-        sharing.assist(self.board, job[0] - self.first_idx)
+        return run_job(
+            hydra_context=self.hydra_context,
+            task_function=self.task_function,
+            config=sweep_config,
+            job_dir_key="hydra.sweep.dir",
+            job_subdir_key="hydra.sweep.subdir",
+        )
