@@ -23,13 +23,13 @@ PACKAGES := sandbox agents experiments conf hydra_plugins
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e .
 	$(PY) -m compileall -q $(PACKAGES)
-	$(PY) -m sandbox.warmup
+	$(PY) -m experiments.warmup
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e ".[dev,rl,orca]"  # rl: torch pinned (see pyproject.toml)
 	$(PY) -m compileall -q $(PACKAGES)
-	$(PY) -m sandbox.warmup
+	$(PY) -m experiments.warmup
 	touch $@ $(STAMP)
 
 install: $(STAMP)

@@ -2,10 +2,10 @@
 
 It points numba's cache at a fresh temporary folder (unless ``--cached``, which uses the
 project's own cache, to show what a later run pays), runs the two halves of
-``sandbox.warmup`` one after the other in this process (the world's kernels, then the
+``experiments.warmup`` one after the other in this process (the world's kernels, then the
 controllers'), and prints, per compiled function, the time numba spent compiling it alone
 (its callees' compiles subtracted), then the total and the wall and CPU time of it all. ``make
-install`` runs the two halves in two processes at once instead (``python -m sandbox.warmup``,
+install`` runs the two halves in two processes at once instead (``python -m experiments.warmup``,
 which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)`` makes it start cold).
 Run: ``python benchmarks/compile_times.py``.
 """

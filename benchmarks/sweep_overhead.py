@@ -6,13 +6,14 @@ steps one by one, with the project's own functions, for ``--rounds`` rounds, and
 time of each: the first round's apart, as it loads what later rounds find loaded, and the
 median of the others.
 
-- before: importing ``experiments.sweep``; composing the master config (``cli.master_config``);
-  the checks (``cli.preflight``: the jobs' compositions, and each job's ``check``, a dry build
-  of its environment and agent, timed one by one); one more composition of the sweep's config,
-  as ``hydra.main`` makes two (for the run mode, then for the multirun);
+- before: importing ``experiments.sweep``; composing the master config
+  (``preflight.master_config``); the checks (``preflight.plan``: the jobs' compositions, and
+  each job's ``check``, a dry build of its environment and agent, timed one by one); one more
+  composition of the sweep's config, as ``hydra.main`` makes two (for the run mode, then for
+  the multirun);
 - after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
-  default launcher): collecting the job folders (``callbacks.collect``), the tables, and the
-  figures drawn by one and by two forked workers (``callbacks.figures``).
+  default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
+  figures drawn by one and by two forked workers (``aggregate.figures``).
 
 Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30]``.
 """
@@ -50,30 +51,30 @@ def before(steps: dict[str, list[float]]) -> None:
     """One round of the steps of the sweep's main process before its launch, into ``steps``."""
     from hydra import compose, initialize_config_module
 
-    from experiments import cli, job
+    from experiments import job, preflight
 
-    seconds, master = timed(cli.master_config, "sweep", SWEEP)
-    steps.setdefault("master config (cli.master_config)", []).append(seconds)
+    seconds, master = timed(preflight.master_config, "sweep", SWEEP)
+    steps.setdefault("master config (preflight.master_config)", []).append(seconds)
     checks: list[float] = []
     built: set[str] = set()  # what the round's checks built, shared by its jobs as in a sweep
 
     def check(cfg: Any) -> None:
         checks.append(timed(job.check, cfg, built)[0])
 
-    seconds, _ = timed(cli.preflight, "sweep", SWEEP, check, master)
-    steps.setdefault("checks (cli.preflight), all of it", []).append(seconds)
+    seconds, _ = timed(preflight.plan, "sweep", SWEEP, check, master)
+    steps.setdefault("checks (preflight.plan), all of it", []).append(seconds)
     steps.setdefault("  of it, the jobs' check calls", []).append(sum(checks))
     steps.setdefault("  of it, the first job's check", []).append(checks[0])
-    with initialize_config_module(cli.CONFIG_MODULE, version_base="1.3"):
+    with initialize_config_module(preflight.CONFIG_MODULE, version_base="1.3"):
         seconds, _ = timed(compose, "sweep", [], return_hydra_config=True)
     steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
 
 
 def after(steps: dict[str, list[float]], folder: Path) -> None:
     """One round of what the aggregate does after the last job of the sweep in ``folder``."""
-    from experiments import callbacks, tables
+    from experiments import aggregate, tables
 
-    seconds, (episodes, scenes, _) = timed(callbacks.collect, folder)
+    seconds, (episodes, scenes, _) = timed(aggregate.collect, folder)
     steps.setdefault("collect the job folders", []).append(seconds)
     rows = episodes.drop(columns="job")
     seconds, summary = timed(tables.summary, rows)
@@ -81,7 +82,7 @@ def after(steps: dict[str, list[float]], folder: Path) -> None:
     seconds += more + timed(tables.verdict, comparison)[0]
     steps.setdefault("tables (summary, comparison, verdicts)", []).append(seconds)
     for workers in (1, 2):
-        seconds, _ = timed(callbacks.figures, folder, episodes, summary, scenes, workers)
+        seconds, _ = timed(aggregate.figures, folder, episodes, summary, scenes, workers)
         steps.setdefault(f"figures, {workers} worker(s)", []).append(seconds)
 
 

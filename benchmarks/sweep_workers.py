@@ -87,11 +87,11 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
 def jobs_only(args: list[str]) -> None:
     """In a child process: compose the sweep's jobs (as its checks do) and run their
     episodes, nothing else."""
-    from experiments import cli, job, sweep
+    from experiments import cli, job, preflight, sweep
 
     cli.register_resolvers()
-    args = sweep.chunked(args, cli.master_config("sweep", args))  # chunk=: every part's seeds
-    plan = cli.preflight("sweep", args, lambda cfg: None)
+    args = sweep.chunked(args, preflight.master_config("sweep", args))  # chunk=: every part's seeds
+    plan = preflight.plan("sweep", args, lambda cfg: None)
     for _, cfg in plan.jobs:
         job.run_episodes(cfg)
 

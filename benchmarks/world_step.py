@@ -9,7 +9,7 @@ and clearance.
 
 The world: robots in the cells of a 1 m grid with random headings, at half thrust and a tenth
 of the yaw moment (so they circle, meet and touch), in a tank of at least 6 m x 5 m; the
-obstacles drawn by ``sandbox.layout.random_field`` among them (radius 4-8 cm); one mover at
+obstacles drawn by ``sandbox.fields.random_field`` among them (radius 4-8 cm); one mover at
 0.2 m/s. Run: ``python benchmarks/world_step.py [--robots 1 16] [--obstacles 30] [--rounds 5]``.
 """
 
@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from sandbox.layout import FieldSpec, random_field
+from sandbox.fields import FieldSpec, random_field
 from sandbox.motion import make_script
 from sandbox.params import robot_params, sonar_params
 from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec

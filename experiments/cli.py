@@ -1,41 +1,27 @@
-"""What the entry points share: the results-folder resolvers, one-line errors, checks before launch.
+"""How the entry points end: one-line errors, exit statuses, the command that resumes a sweep.
 
-Bad input ends as one line ``error: ...`` on stderr with exit status 2, before any folder is made
-or ``results/latest`` moves: ``preflight`` composes every job of a run or sweep with Hydra's
-public compose API and the override parser, checks each one (the entry point's ``check``, which
-builds the job's environment and controller once without stepping them: a dry build), checks
-the launcher's settings, that the results folder can be written, and that a resumed sweep
-folder was run with the same overrides. Only then does the entry point hand over to Hydra.
-``main`` turns a bad-input error into the one line (``HYDRA_FULL_ERROR=1`` keeps the traceback)
-and Ctrl-C into one line and exit status 130; any other exception (a bug) keeps its traceback.
-Inside a Hydra task, ``bad_input_exits`` does the same for a bad value found only there.
+Bad input ends as one line ``error: ...`` on stderr with exit status 2 (``HYDRA_FULL_ERROR=1``
+keeps the traceback): ``main`` turns a bad-input error into that line, and Ctrl-C into one line
+and exit status 130; any other exception (a bug) keeps its traceback. Inside a Hydra task,
+``bad_input_exits`` does the same for a bad value found only there. ``register_resolvers``
+gives the config tree the results folder's resolvers every entry point needs.
 """
 
 from __future__ import annotations
 
 import contextlib
-import copy
-import dataclasses
 import gc
-import itertools
 import os
 import re
 import shlex
 import sys
-import tempfile
 from collections.abc import Callable, Iterator, Sequence
-from pathlib import Path
-from typing import Any
 
-from hydra.core.override_parser.overrides_parser import OverridesParser
-from hydra.core.override_parser.types import Override, ValueType
 from hydra.errors import HydraException, MissingConfigException, OverrideParseException
-from hydra.types import RunMode
-from omegaconf import DictConfig, OmegaConf, open_dict
+from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from experiments import interrupts
-from sandbox.params import ConfigError, Rule
+from sandbox.params import ConfigError
 
 BAD_INPUT = 2
 """Exit status of a run stopped by bad input."""
@@ -60,13 +46,6 @@ QUOTING = (
     """'reference="fuzzy[table=printed]"'"""
 )
 """What to add to an override that does not parse."""
-
-CONFIG_MODULE = "conf"
-"""The package holding the config tree; found wherever the project is installed."""
-
-N_JOBS = Rule(int, ge=-1)
-"""The forked and joblib launchers' worker count: -1 for one per core, else at least 1 (0 is
-refused below)."""
 
 
 def register_resolvers() -> None:
@@ -149,250 +128,6 @@ def main(entry: Callable[[], int | None]) -> None:
         status = INTERRUPTED
     gc.freeze()
     sys.exit(status or 0)
-
-
-def overrides_of(argv: Sequence[str]) -> list[str] | None:
-    """The overrides among ``argv``, or None when Hydra flags (``--cfg``, ``--help``, another
-    config) ask for something other than a plain run; ``-m`` is allowed and ignored."""
-    if any(arg.startswith("-") and arg not in ("-m", "--multirun") for arg in argv):
-        return None
-    return [arg for arg in argv if not arg.startswith("-")]
-
-
-def grid(params: dict[str, Any], overrides: Sequence[str]) -> list[list[str]] | None:
-    """The overrides of every job that Hydra's basic sweeper makes of ``hydra.sweeper.params``
-    and the command-line ``overrides``: their product, a key given on the command line
-    replacing its entry in ``params``; None for a ``glob()`` sweep, which needs the config
-    tree to expand."""
-    lines = [f"{key}={value}" for key, value in params.items()] + list(overrides)
-    axes: dict[str, list[str]] = {}
-    for override in OverridesParser.create().parse_overrides(lines):
-        key = override.get_key_element()
-        if not override.is_sweep_override():
-            axes[key] = [f"{key}={override.get_value_element_as_str()}"]
-        elif override.value_type == ValueType.GLOB_CHOICE_SWEEP:
-            return None
-        elif override.is_discrete_sweep():
-            axes[key] = [f"{key}={value}" for value in override.sweep_string_iterator()]
-        else:
-            raise HydraException(f"{override.input_line}: the basic sweeper takes lists only")
-    return [list(job) for job in itertools.product(*axes.values())]
-
-
-@dataclasses.dataclass
-class Plan:
-    """What ``preflight`` found: every job's overrides and composed config (without its
-    ``hydra`` node), the run or sweep folder, and whether it is a sweep."""
-
-    jobs: list[tuple[list[str], DictConfig]]
-    folder: Path
-    multirun: bool
-
-
-def preflight(
-    config_name: str,
-    argv: Sequence[str],
-    check: Callable[[DictConfig], None],
-    master: DictConfig | None = None,
-) -> Plan | None:
-    """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
-    node), which raises ``ConfigError`` for bad input; then check the launcher, the results
-    folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
-    Hydra flags or a sweeper other than Hydra's basic one is configured. Jobs that differ only in
-    plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
-    composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
-    command line, if the caller has it."""
-    from hydra import initialize_config_module
-
-    overrides = overrides_of(argv)
-    if overrides is None:
-        return None
-    parsed = OverridesParser.create().parse_overrides(overrides)
-    with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
-        master = _master(config_name, parsed) if master is None else master
-        multirun = master.hydra.mode == RunMode.MULTIRUN
-        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
-            return None
-        if multirun:
-            jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
-        else:
-            jobs = [overrides]
-        if jobs is None:
-            return None
-        composed: dict[tuple[str, ...], DictConfig] = {}
-        replayed = value_keys(master)
-        checked = [
-            (job, _checked(_composed(config_name, job, replayed, composed), job, check, multirun))
-            for job in jobs
-        ]
-    _check_launcher(master)
-    folder = Path(master.hydra.sweep.dir if multirun else master.hydra.run.dir).absolute()
-    _check_writable(folder)
-    if multirun:
-        _check_resume(folder, parsed)
-    return Plan(checked, folder, multirun)
-
-
-def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
-    """The config of ``config_name`` with the overrides that are not sweeps, Hydra's node
-    included: what every job of the sweep shares."""
-    from hydra import initialize_config_module
-
-    parsed = OverridesParser.create().parse_overrides(list(overrides))
-    with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
-        return _master(config_name, parsed)
-
-
-def value_keys(master: DictConfig) -> set[str]:
-    """The top-level keys of ``master`` that hold values (``seeds``, ``obstacles``, ``part``),
-    not the node of a config group (``agent``, ``sensor``) nor Hydra's: setting one on a
-    composed config is what composing with its override does. Inside a Hydra initialize."""
-    from hydra.core.global_hydra import GlobalHydra
-
-    groups = set(GlobalHydra.instance().config_loader().list_groups(""))
-    return {key for key in master if key not in groups}
-
-
-def _master(config_name: str, parsed: list[Override]) -> DictConfig:
-    from hydra import compose
-
-    fixed = [o.input_line for o in parsed if not o.is_sweep_override()]
-    return compose(config_name, overrides=fixed, return_hydra_config=True)
-
-
-def _composed(
-    config_name: str,
-    job: list[str],
-    replayed: Sequence[str],
-    cache: dict[tuple[str, ...], DictConfig],
-) -> DictConfig:
-    """Job ``job``'s config without the ``hydra`` node. It is composed without the plain
-    overrides of ``replayed`` keys that no other override touches (once per set of the other
-    overrides, kept in ``cache``) and those values are set on a copy: what composing with them
-    gives, as they are values of the primary config and no choices."""
-    from hydra import compose
-
-    parsed = OverridesParser.create().parse_overrides(list(job))
-    keys = [o.get_key_element() for o in parsed]
-    replay = [
-        o
-        for o, key in zip(parsed, keys, strict=True)
-        if _plain(o) and key in replayed and not _touched_elsewhere(key, keys)
-    ]
-    rest = tuple(o.input_line for o in parsed if o not in replay)
-    if rest not in cache:
-        cfg = compose(config_name, overrides=list(rest), return_hydra_config=True)
-        with open_dict(cfg):
-            del cfg["hydra"]
-        cache[rest] = cfg
-    cfg = copy.deepcopy(cache[rest])
-    for override in replay:
-        OmegaConf.update(cfg, override.get_key_element(), override.value())
-    return cfg
-
-
-def _touched_elsewhere(key: str, keys: Sequence[str]) -> bool:
-    """Whether another override of ``keys`` also sets ``key`` or a part of it
-    (``target.0=5`` beside ``target=[1,2]``): Hydra applies them in their order, so ``key``
-    is composed with them, not set afterwards."""
-    return sum(k == key or k.startswith(f"{key}.") for k in keys) > 1
-
-
-def _plain(override: Override) -> bool:
-    """Whether ``override`` sets one value of an existing key (no +, ++, ~, package or sweep)."""
-    return not (
-        override.is_sweep_override()
-        or override.is_add()
-        or override.is_force_add()
-        or override.is_delete()
-        or override.package is not None
-    )
-
-
-def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConfig:
-    """Job ``job``'s composed config, checked. An error names the job when there are several."""
-    interrupts.checkpoint()  # between two compositions: a Ctrl-C held back stops here
-    where = f" (job {' '.join(job)})" if multirun and job else ""
-    try:
-        check(cfg)
-    except ConfigError as error:
-        raise ConfigError(f"{one_line(error)}{where}") from None
-    except (ValueError, TypeError) as error:  # a value of the wrong kind, deep down
-        raise ConfigError(f"{type(error).__name__}: {one_line(error)}{where}") from None
-    return cfg
-
-
-def _check_launcher(master: DictConfig) -> None:
-    """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
-    per core."""
-    from experiments.pool import PARALLEL_LAUNCHERS
-
-    if master.hydra.runtime.choices.get("hydra/launcher") not in PARALLEL_LAUNCHERS:
-        return
-    n_jobs = master.hydra.launcher.get("n_jobs")
-    try:
-        good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0
-    except ConfigError:
-        good = False
-    if not good:
-        raise ConfigError(
-            f"hydra.launcher.n_jobs={n_jobs} must be a whole number >= 1, or -1 for one per core"
-        )
-
-
-def _check_writable(folder: Path) -> None:
-    """Refuse a results folder that cannot be made or written (``$SUR_RESULTS`` on a read-only
-    mount, under a file, in /proc): found now, before the run starts. Nothing is created but
-    a temporary file, in the nearest folder that exists."""
-    place = folder
-    while not place.exists() and place != place.parent:
-        place = place.parent
-    try:
-        if not place.is_dir():
-            raise NotADirectoryError(20, "Not a directory", str(place))
-        with tempfile.TemporaryFile(dir=place):
-            pass
-    except OSError as error:
-        reason = error.strerror or type(error).__name__
-        raise ConfigError(
-            f"results folder {folder} cannot be written ({reason}: {place}); "
-            "set SUR_RESULTS to a writable folder"
-        ) from None
-
-
-def _check_resume(folder: Path, parsed: list[Override]) -> None:
-    """Refuse to resume into a sweep folder run with other overrides: its finished jobs would
-    be pooled with jobs of another study. Hydra's own ``multirun.yaml`` records them."""
-    record = folder / "multirun.yaml"
-    if not record.is_file():
-        return
-    before = _by_key(OmegaConf.load(record).hydra.overrides.task)
-    now = _by_key([o.input_line for o in parsed if not o.is_hydra_override()])
-    differ = sorted(k for k in before.keys() | now.keys() if before.get(k) != now.get(k))
-    if differ:
-        shown = "; ".join(
-            f"{k}: {before.get(k, '(not set)')} then, {now.get(k, '(not set)')} now" for k in differ
-        )
-        raise ConfigError(
-            f"hydra.sweep.dir={folder} holds a sweep run with other overrides ({shown}); "
-            "resume it with the same overrides, or leave out hydra.sweep.dir for a new sweep"
-        )
-
-
-def _by_key(lines: Sequence[str]) -> dict[str, str]:
-    """Overrides as key -> value text, as the parser reads them (a list sweep's values joined
-    by commas)."""
-    return {
-        o.get_key_element(): _text(o) for o in OverridesParser.create().parse_overrides(list(lines))
-    }
-
-
-def _text(override: Override) -> str:
-    if not override.is_sweep_override():
-        return override.get_value_element_as_str()
-    if override.is_discrete_sweep() and override.value_type != ValueType.GLOB_CHOICE_SWEEP:
-        return ",".join(override.sweep_string_iterator())
-    return override.input_line.split("=", 1)[1]
 
 
 def hydra_value(text: str) -> str:

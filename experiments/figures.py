@@ -22,8 +22,9 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 import matplotlib as mpl
 import numpy as np
@@ -43,7 +44,6 @@ from experiments.figure_style import (
     wrapped,
 )
 from experiments.metrics import Trajectory, cross_track_series
-from experiments.pool import fork_map
 from experiments.tables import condition_keys
 from experiments.trajectory_figure import trajectory_figure
 
@@ -298,7 +298,7 @@ def make_figures(
     episodes: pd.DataFrame,
     summary: pd.DataFrame,
     scenes_and_trajectories: dict[str, tuple[Geometry, list[Trajectory]]],
-    workers: int = 1,
+    map_all: Callable[[Callable[[Any], list[Path]], Sequence[Any]], Iterable[list[Path]]] = map,
 ) -> list[Path]:
     """Write the sweep's figures into ``folder/figures/`` as PNG and PDF; the paths written.
 
@@ -307,8 +307,9 @@ def make_figures(
     ``episode_key(job, agent, seed)`` to an episode's scene and trajectories (as
     ``episode.load_episodes`` reads them). Episodes without an entry are left out of the
     trajectory and cross-track figures; a condition with none gets no trajectory figure.
-    With ``workers`` > 1 the figures are drawn and saved by that many processes forked from
-    this one (``pool.fork_map``); the files are the same bytes either way.
+    Each figure is drawn and saved by ``map_all(draw_one, tasks)``: by default one after the
+    other here; the sweep passes a map over forked workers. The files are the same bytes
+    either way.
     """
     out = Path(folder) / "figures"
     out.mkdir(parents=True, exist_ok=True)
@@ -321,7 +322,7 @@ def make_figures(
     tasks.append(("path_time", path_time_figure, (summary,)))
     tasks.append(("cross_track", cross_track_figure, (runs, data)))
     tasks += [(f"sweep_{key}", sweep_figure, (summary, key)) for key in SWEPT]
-    written = fork_map(lambda task: draw(out / task[0], task[1], task[2]), tasks, workers)
+    written = map_all(lambda task: draw(out / task[0], task[1], task[2]), tasks)
     return [path for paths in written for path in paths]
 
 

@@ -67,7 +67,7 @@ def cores(n_jobs: int) -> int:
 def workers(master: DictConfig) -> int:
     """How many jobs of the sweep whose master config is ``master`` run at once on its own
     machine: the forked or joblib launcher's ``n_jobs``, one per core on Ray; 1 for the basic
-    launcher, submitit (a process per job), or a value ``cli.preflight`` refuses."""
+    launcher, submitit (a process per job), or a value ``preflight.plan`` refuses."""
     launcher = OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher")
     if launcher in ONE_PER_CORE:
         return cores(-1)

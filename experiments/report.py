@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from experiments import callbacks, formats, stats
+from experiments import aggregate, formats, stats
 from experiments.metrics import REACHED_ONLY, trajectory_deviation_m
 from sandbox.params import ConfigError, load_yaml, robot_params, sonar_params
 from sandbox.scenarios import scenario_config
@@ -157,7 +157,7 @@ def sim_vs_real(folder: Path) -> pd.DataFrame:
     """Per reading, scenario, agent and seed: the largest distance between the ideal-sonar,
     still-water run and the noisy-sonar, 0.5 cm/s-current run (``sim_vs_real_dev_m``, paths
     aligned by arc length), its share of the straight line, and the real run's cross-track."""
-    episodes, scenes, _ = callbacks.collect(folder)
+    episodes, scenes, _ = aggregate.collect(folder)
     if episodes.empty:
         return pd.DataFrame()
     episodes = episodes.assign(reading=episodes["reading"].fillna(""))
@@ -441,7 +441,7 @@ def _failed(top: Path, parts: dict[str, list[str]]) -> list[str]:
         if not (top / name).is_dir():
             lines.append(f"- part `{name}`: did not run")
             continue
-        _, _, failed = callbacks.collect(top / name)
+        _, _, failed = aggregate.collect(top / name)
         lines += [f"- `{name}/{job}`: {error}" for job, error in failed.items()]
     return lines
 

@@ -3,7 +3,7 @@
 The reproduction is a set of sweeps, the ``parts`` of ``conf/reproduce.yaml``: the reading
 ablation (every ``conf/reading`` x front, side x fuzzy, basic), the random fields of Fig. 8,
 Fig. 18's simulated and real twins, Table 3's mover speeds and two robustness checks of
-``reading=paper``. Every part is checked before any runs (``cli.preflight``: bad input stops
+``reading=paper``. Every part is checked before any runs (``preflight.plan``: bad input stops
 the whole reproduction with one line), then run as ``python -m experiments.sweep`` into
 ``<results>/reproduce/<timestamp>_<pid>/<part>/``, where it writes its own tables and figures.
 When all have ended, ``experiments.report`` writes ``report.md`` and its tables (CSV) in the
@@ -25,7 +25,7 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from experiments import callbacks, cli, job, report
+from experiments import aggregate, cli, job, preflight, report
 from sandbox.params import ConfigError
 
 FOLDER_KEY = "hydra.sweep.dir="
@@ -77,7 +77,7 @@ def check(parts: dict[str, list[str]], argv: list[str], top: Path) -> None:
     cli.register_resolvers()
     for name, overrides in parts.items():
         try:
-            cli.preflight(
+            preflight.plan(
                 "sweep",
                 part_argv(overrides, argv, top / name),
                 job.check,
@@ -105,7 +105,7 @@ def run(argv: list[str]) -> int:
         if done.returncode == cli.BAD_INPUT:
             raise ConfigError(f"part {name} stopped on bad input (see its error above)")
     path = report.write(top, every, config, seconds, argv)
-    callbacks.point_link(top.parent.parent / "latest", top)
+    aggregate.point_link(top.parent.parent / "latest", top)
     print(f"report: {path}", flush=True)
     return cli.JOBS_FAILED if any(code != 0 for code in status.values()) else 0
 

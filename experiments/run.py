@@ -7,7 +7,7 @@ line. It writes ``episodes.csv`` and ``summary.csv`` (and ``.md``) into
 ``render=gif`` (or ``mp4``) the first episode is also saved as an animation, and the figures of
 ``experiments.figures`` (trajectories, path and time, cross-track) go to ``figures/``. Bad
 input ends with one line and exit status 2, found before the run folder is made
-(``cli.preflight``).
+(``preflight.plan``).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from experiments import callbacks, cli, formats, interrupts, job, progress, tables
+from experiments import aggregate, cli, formats, interrupts, job, preflight, progress, tables
 from experiments.metrics import REACHED_ONLY
 from sandbox.params import ConfigError
 from sandbox.record import Frames, check_path, save_animation
@@ -83,7 +83,7 @@ def check(cfg: DictConfig) -> None:
 
 def launch(argv: list[str]) -> int:
     """Check the run with the command line ``argv``, then run it; the exit status."""
-    cli.preflight("run", argv, check)
+    preflight.plan("run", argv, check)
     sys.argv[1:] = argv  # what hydra.main reads
     with interrupts.held():  # let through in run_condition
         run()
@@ -112,7 +112,7 @@ def run_condition(cfg: DictConfig) -> None:
             f"run/{cfg.agent.label}/{e.rows[0]['seed']}": (e.scene, e.trajectories)
             for e in episodes
         }
-        callbacks.figures(folder, rows.assign(job="run"), summary, data)
+        aggregate.figures(folder, rows.assign(job="run"), summary, data)
     print(f"results in {folder}")
 
 

@@ -7,7 +7,7 @@
 ``sonar.noise_std_m=0,0.01``, ``seeds=10``); a study is ``experiment=paper_fig8``.
 
 Before Hydra launches anything, every job's config is composed and its environment and
-controller built once (``cli.preflight``), and ``reference`` must name one of the sweep's
+controller built once (``preflight.plan``), and ``reference`` must name one of the sweep's
 agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
 to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
 files. Each Hydra job is one condition, or one chunk of a condition's seeds (``chunked``), and
@@ -38,7 +38,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from experiments import callbacks, cli, interrupts, job, pool, progress
+from experiments import aggregate, cli, interrupts, job, pool, preflight, progress
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -109,7 +109,7 @@ def alive(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
 
 
-def check_reference(plan: cli.Plan, argv: list[str]) -> None:
+def check_reference(plan: preflight.Plan, argv: list[str]) -> None:
     """``reference=`` given on the command line must be the label of an agent of the sweep.
     Left at its default and absent from a sweep of several agents, it only costs the
     comparison table: a warning says so, and the sweep runs."""
@@ -128,7 +128,7 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
     """``argv`` with ``part=0,1,..`` added (and the ``chunk=`` chosen) when each condition's
     seeds are split into several jobs: by ``chunk=`` given, or by ``auto_chunk``. Resuming a
     sweep folder keeps the chunks it was run with; ``part=`` given (a resume command) is kept."""
-    overrides = cli.overrides_of(argv) or []
+    overrides = preflight.overrides_of(argv) or []
     if any(arg.split("=", 1)[0] == "part" for arg in overrides):
         return argv
     chunk = master.get("chunk")
@@ -154,7 +154,7 @@ def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
     basic = master.hydra.runtime.choices.get("hydra/sweeper") == "basic"
     if workers <= 1 or not basic or master.hydra.mode != RunMode.MULTIRUN:
         return None
-    jobs = cli.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
+    jobs = preflight.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
     if jobs is None or len({o for j in jobs for o in j if o.startswith("seeds=")}) > 1:
         return None
     parts = math.ceil(JOBS_PER_WORKER * workers / len(jobs))
@@ -166,10 +166,10 @@ def launch(config_name: str, argv: list[str]) -> int:
     multirun into the folder the checks fixed, and return the exit status: 1 if some job
     failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
     os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"  # before any worker starts
-    overrides = cli.overrides_of(argv)
-    master = None if overrides is None else cli.master_config(config_name, overrides)
+    overrides = preflight.overrides_of(argv)
+    master = None if overrides is None else preflight.master_config(config_name, overrides)
     argv = argv if master is None else chunked(argv, master)
-    plan = cli.preflight(config_name, argv, functools.partial(job.check, built=set()), master)
+    plan = preflight.plan(config_name, argv, functools.partial(job.check, built=set()), master)
     if plan is not None:
         check_reference(plan, argv)
     if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
@@ -195,10 +195,10 @@ def launch(config_name: str, argv: list[str]) -> int:
     return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0
 
 
-def stopped(why: str, plan: cli.Plan, argv: list[str]) -> str:
+def stopped(why: str, plan: preflight.Plan, argv: list[str]) -> str:
     """The line a stopped sweep leaves (Ctrl-C, a worker killed): ``why``, the jobs finished,
     and the exact command that resumes the sweep."""
-    done = len(callbacks.finished_jobs(plan.folder))
+    done = len(aggregate.finished_jobs(plan.folder))
     main = sys.modules["__main__"]
     module = getattr(getattr(main, "__spec__", None), "name", None) or "experiments.sweep"
     return (

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from sandbox.layout import COUNT, FieldSpec, random_field
+from sandbox.fields import COUNT, FieldSpec, random_field
 from sandbox.motion import make_script
 from sandbox.params import ConfigError, Rule, load_yaml, show
 from sandbox.params import build as build_params

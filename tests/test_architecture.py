@@ -1,10 +1,15 @@
-"""The layers' boundaries: ``experiments/`` sees the env only through its public surface
-(observations, infos, ``env.scene()``, ``env.layout()``), and those views tell the truth."""
+"""The layers' boundaries: ``sandbox/`` imports neither ``agents`` nor ``experiments``, and
+``agents/`` not ``experiments``; the science of ``experiments/`` (episodes, metrics, tables,
+figures) imports nothing of the sweep's machinery; no file uses Hydra's private API;
+``experiments/`` sees the env only through its public surface (observations, infos,
+``env.scene()``, ``env.layout()``), and those views tell the truth."""
 
 from __future__ import annotations
 
+import ast
 import math
 import re
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +18,96 @@ import pytest
 import sandbox
 from sandbox.world import MOVER, OBSTACLE, ROBOT
 
-EXPERIMENTS = Path(__file__).resolve().parent.parent / "experiments"
+ROOT = Path(__file__).resolve().parent.parent
+EXPERIMENTS = ROOT / "experiments"
+
+SCIENCE = {
+    "episode",
+    "metrics",
+    "stats",
+    "tables",
+    "figures",
+    "figure_style",
+    "trajectory_figure",
+    "job",
+    "formats",
+    "progress",
+}
+"""The modules of ``experiments/`` that hold the study itself: plain functions the entry points
+and launchers call. They import each other, ``sandbox``, ``agents`` and libraries only."""
+
+BELOW = {"sandbox": {"agents", "experiments", "hydra_plugins"}, "agents": {"experiments"}}
+"""Each layer, and the higher ones it must not import."""
+
+
+def imported(path: Path) -> set[str]:
+    """The modules ``path`` imports, anywhere in it (inside functions too), as dotted names."""
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            names |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            names |= {f"{node.module}.{alias.name}" for alias in node.names} | {node.module}
+    return names
+
+
+@pytest.mark.parametrize("layer", sorted(BELOW))
+def test_a_layer_never_imports_the_ones_above_it(layer):
+    found = [
+        f"{path.relative_to(ROOT)}: {name}"
+        for path in sorted((ROOT / layer).rglob("*.py"))
+        for name in imported(path)
+        if name.split(".")[0] in BELOW[layer]
+    ]
+    assert not found, f"{layer}/ imports a higher layer:\n" + "\n".join(found)
+
+
+def machinery(module: str) -> bool:
+    """Whether ``module`` is Hydra, a launcher, or a module of ``experiments/`` outside the
+    science: the pool, the entry points, their checks and Ctrl-C handling."""
+    top, _, rest = module.partition(".")
+    if top in ("hydra", "hydra_plugins"):
+        return True
+    return top == "experiments" and bool(rest) and rest.split(".")[0] not in SCIENCE
+
+
+def test_the_science_imports_nothing_of_the_sweeps_machinery():
+    found = [
+        f"{name}.py: {module}"
+        for name in sorted(SCIENCE)
+        for module in imported(EXPERIMENTS / f"{name}.py")
+        if machinery(module)
+    ]
+    assert not found, "science modules import the scheduler:\n" + "\n".join(found)
+
+
+def test_the_import_check_sees_what_a_module_imports_inside_a_function(tmp_path):
+    module = tmp_path / "m.py"
+    module.write_text("def f():\n    from experiments.pool import fork_map\n    import agents\n")
+    assert {"experiments.pool", "agents"} <= imported(module)
+
+
+def test_no_tracked_file_uses_hydras_private_api():
+    private = "hydra." + "_internal"  # so that this file does not name it
+    found = subprocess.run(
+        ["git", "grep", "-n", "-F", private], cwd=ROOT, capture_output=True, text=True
+    )
+    if found.returncode > 1:
+        pytest.skip(f"not a git checkout: {found.stderr.strip()}")
+    assert found.returncode == 1, found.stdout  # 1: nothing found
+
+
+def test_no_module_of_the_sweep_rebinds_a_global():
+    found = [
+        f"{path.relative_to(ROOT)}:{node.lineno}"
+        for folder in ("experiments", "hydra_plugins")
+        for path in sorted((ROOT / folder).rglob("*.py"))
+        for node in ast.walk(ast.parse(path.read_text()))
+        if isinstance(node, ast.Global)
+    ]
+    assert not found, "module state carried across jobs:\n" + "\n".join(found)
+
+
 PRIVATE = re.compile(r"\.world\b|\bpymunk\b|\.shapes\b|\.bodies\b|\.sonar_params\b|\.spec\b")
 """What would reach past the env's public surface: its world, pymunk objects, the world's bodies
 and spec, the env's sonar parameters."""

@@ -1,6 +1,6 @@
 """Bad input ends in one line naming the key, the value and what is allowed, exit status 2.
 
-The checks before launch run in-process (``cli.preflight``, fast); a few cases go through the
+The checks before launch run in-process (``preflight.plan``, fast); a few cases go through the
 real command lines to pin the exit status and the absence of a traceback.
 """
 
@@ -13,7 +13,7 @@ import sys
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import cli, job
+from experiments import cli, job, preflight
 
 cli.register_resolvers()
 
@@ -21,7 +21,7 @@ cli.register_resolvers()
 def preflight_error(*argv: str) -> str:
     """The one-line message of the error ``preflight`` raises for ``argv``."""
     with pytest.raises(cli.BAD_INPUT_ERRORS) as caught:
-        cli.preflight("sweep", list(argv), job.check)
+        preflight.plan("sweep", list(argv), job.check)
     return cli.one_line(caught.value)
 
 
@@ -48,16 +48,16 @@ def test_bad_sweep_input_is_caught_before_any_job_starts(argv, words):
 
 
 def test_a_good_sweep_passes_the_checks_and_counts_its_jobs():
-    plan = cli.preflight("sweep", ["obstacles=20,30"], job.check)
+    plan = preflight.plan("sweep", ["obstacles=20,30"], job.check)
     assert len(plan.jobs) == 4 and plan.multirun
 
 
 def test_hydra_flags_skip_the_checks():
-    assert cli.preflight("sweep", ["--cfg", "job", "agent=xyz"], job.check) is None
+    assert preflight.plan("sweep", ["--cfg", "job", "agent=xyz"], job.check) is None
 
 
 def test_grid_lets_the_command_line_replace_a_swept_key():
-    jobs = cli.grid({"agent": "fuzzy,basic"}, ["agent=apf,random", "obstacles=20,30"])
+    jobs = preflight.grid({"agent": "fuzzy,basic"}, ["agent=apf,random", "obstacles=20,30"])
     assert jobs == [
         ["agent=apf", "obstacles=20"],
         ["agent=apf", "obstacles=30"],

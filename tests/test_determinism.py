@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from sandbox.layout import FieldSpec, random_field
+from sandbox.fields import FieldSpec, random_field
 from sandbox.motion import make_script
 from sandbox.params import robot_params, sonar_params
 from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec

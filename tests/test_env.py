@@ -8,7 +8,7 @@ from gymnasium.error import ResetNeeded
 
 import sandbox
 from sandbox import contract
-from sandbox.layout import is_solvable
+from sandbox.fields import is_solvable
 from sandbox.params import ConfigError
 
 

@@ -1,6 +1,6 @@
 """Bad input and faults at the command line, found by an adversarial review (issue 9).
 
-The checks before launch run in-process (``cli.preflight``, fast). The error paths that only a
+The checks before launch run in-process (``preflight.plan``, fast). The error paths that only a
 real process shows (exit status, no folder left behind, Ctrl-C, ``kill -9``) run the entry
 points as subprocesses, as a user would.
 """
@@ -23,7 +23,7 @@ import pytest
 from omegaconf import OmegaConf
 from test_sweep import sweep as entry
 
-from experiments import callbacks, cli, formats, job, progress, sweep
+from experiments import aggregate, cli, formats, job, preflight, progress, sweep
 from sandbox.params import ConfigError
 
 cli.register_resolvers()
@@ -34,7 +34,7 @@ TINY = ["seeds=2", "env.max_time_s=20"]
 def preflight_error(*argv: str, config: str = "sweep") -> str:
     """The one-line message of the error ``preflight`` raises for ``argv``."""
     with pytest.raises(cli.BAD_INPUT_ERRORS) as caught:
-        cli.preflight(config, list(argv), job.check)
+        preflight.plan(config, list(argv), job.check)
     message = cli.one_line(caught.value)
     assert "\n" not in message
     return message
@@ -72,8 +72,8 @@ def test_a_bad_value_for_a_single_run_is_named_without_a_job(tmp_path):
     assert message.startswith("sonar.rays=2.5 must be") and "(job" not in message
 
 
-def plan_of(*argv: str) -> cli.Plan:
-    return cli.preflight("sweep", list(argv), job.check)
+def plan_of(*argv: str) -> preflight.Plan:
+    return preflight.plan("sweep", list(argv), job.check)
 
 
 def test_reference_must_name_an_agent_of_the_sweep():
@@ -139,11 +139,11 @@ def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monk
     )
     write_job(tmp_path, "seeds=10", rows)
     write_job(tmp_path, "seeds=5", rows)
-    monkeypatch.setattr(callbacks, "load_episodes", lambda path: {})
-    with pytest.raises(callbacks.DuplicateRows, match=r"2 rows repeat .*\['seeds=10', 'seeds=5'\]"):
-        callbacks.collect(tmp_path)
+    monkeypatch.setattr(aggregate, "load_episodes", lambda path: {})
+    with pytest.raises(aggregate.DuplicateRows, match=r"2 rows repeat .*\['seeds=10', 'seeds=5'\]"):
+        aggregate.collect(tmp_path)
     config = OmegaConf.create({"hydra": {"sweep": {"dir": str(tmp_path)}}})
-    callbacks.Aggregate().on_multirun_end(config)
+    aggregate.Aggregate().on_multirun_end(config)
     assert "DuplicateRows" in json.loads((tmp_path / job.FAILED).read_text())["aggregate"]
     assert not (tmp_path / job.EPISODES).exists()  # nothing pooled
 
@@ -318,8 +318,8 @@ def test_a_value_set_in_parts_is_composed_in_order_as_hydra_does(overrides):
     import hydra
 
     with hydra.initialize_config_module("conf", version_base="1.3"):
-        keys = cli.value_keys(cli._master("sweep", []))
-        cfg = cli._composed("sweep", overrides, keys, {})
+        keys = preflight.value_keys(preflight._master("sweep", []))
+        cfg = preflight._composed("sweep", overrides, keys, {})
         again = OmegaConf.to_container(hydra.compose("sweep", overrides=overrides))
     again.pop("hydra", None)
     assert OmegaConf.to_container(cfg) == again

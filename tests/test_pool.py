@@ -16,7 +16,7 @@ from hydra_plugins.hydra_joblib_launcher.joblib_launcher import JoblibLauncher
 from joblib import cpu_count
 from omegaconf import OmegaConf
 
-from experiments import cli, pool
+from experiments import pool, preflight
 from experiments.sweep import alive
 from hydra_plugins.sur_launcher.forked_launcher import ForkedLauncher
 
@@ -24,7 +24,7 @@ forks = pytest.mark.skipif(not pool.FORKS, reason="fork_map forks on Linux only"
 
 
 def master(*overrides: str):
-    return cli.master_config("sweep", ["obstacles=20", *overrides])
+    return preflight.master_config("sweep", ["obstacles=20", *overrides])
 
 
 def pid_after(seconds: float) -> int:

@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import cli, job, progress, tables
+from experiments import job, preflight, progress, tables
 from experiments import sweep as sweep_module
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
@@ -230,7 +230,7 @@ def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
 
 def chunked(*argv: str) -> list[str]:
     """What the sweep adds to ``argv`` for its chunks of seeds."""
-    master = cli.master_config("sweep", list(argv))
+    master = preflight.master_config("sweep", list(argv))
     return [arg for arg in sweep_module.chunked(list(argv), master) if arg not in argv]
 
 

@@ -3,7 +3,7 @@
 The kernels are compiled with ``cache=True``: the first process that calls one compiles it and
 writes it beside its module (``__pycache__``), later processes load it in milliseconds. Without
 a warm-up, a fresh clone's first sweep compiles everything in each of its parallel workers at
-once. ``make install`` runs ``python -m sandbox.warmup``: short episodes of the world with 1 and
+once. ``make install`` runs ``python -m experiments.warmup``: short episodes of the world with 1 and
 3 robots and every controller on observations of the env's layout, which reach every kernel of
 a sweep with a sweep's argument types.
 """

@@ -1,4 +1,4 @@
-"""Hydra callbacks: the ``latest`` link, and the tables written when a sweep ends.
+"""The sweep's aggregate: its tables and figures, written when it ends; and the ``latest`` link.
 
 ``Aggregate`` runs in the sweep's main process. When the multirun starts it writes the progress
 file's header; when it ends it gathers every job folder of the sweep (jobs that finished, now
@@ -15,6 +15,7 @@ its exit status from that file.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import logging
 import os
@@ -27,8 +28,9 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 from experiments import formats, interrupts, job, pool, progress, tables
-from experiments.cli import first_line, grid
+from experiments.cli import first_line
 from experiments.episode import load_episodes
+from experiments.preflight import grid
 
 log = logging.getLogger(__name__)
 
@@ -141,11 +143,12 @@ def figures(
     workers: int = 1,
 ) -> None:
     """The figures of ``experiments.figures`` in ``folder/figures``, drawn by ``workers``
-    forked processes (``make_figures``); a warning if they fail."""
+    forked processes (``pool.fork_map``); a warning if they fail."""
     try:
         from experiments.figures import make_figures
 
-        make_figures(folder, episodes, summary, scenes, workers)
+        map_all = functools.partial(pool.fork_map, workers=workers)
+        make_figures(folder, episodes, summary, scenes, map_all)
     except (Exception, pool.WorkerDied) as error:  # a figure must never cost the tables
         log.warning("figures failed, tables are written: %s: %s", type(error).__name__, error)
 

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from sandbox.layout import FieldSpec, LayoutError, free_space, is_solvable, random_field
+from sandbox.fields import FieldSpec, LayoutError, free_space, is_solvable, random_field
 from sandbox.params import ConfigError
 from sandbox.shapes import Circle, Rect
 
