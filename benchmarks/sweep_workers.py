@@ -9,7 +9,7 @@ The ceiling: the same jobs' episodes, composed and run in one plain process (no 
 no tables or figures), alone and two copies at once, in the same alternating rounds. Two copies
 do twice the work; if the cores did not slow each other down they would take as long as one.
 ``2 x alone / together`` (medians) is the most any parallel sweep of these jobs can gain on
-this machine: the bound a zero fixed cost and perfectly balanced workers would reach. Both
+the host: the bound a zero fixed cost and perfectly balanced workers would reach. Both
 ratios are also given round by round: a round's runs follow each other, so the machine's
 drifting pace (a shared virtual machine) changes less within a pair than between rounds.
 

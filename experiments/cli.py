@@ -112,7 +112,7 @@ def main(entry: Callable[[], int | None]) -> None:
 
     Before it exits, the objects still alive are frozen (``gc.freeze``), so that the
     interpreter's last garbage collection does not walk everything the run has loaded (pandas,
-    scipy, numba, matplotlib): 0.4 s of every sweep's exit. ``atexit`` handlers (the logs'
+    scipy, numba, matplotlib). ``atexit`` handlers (the logs'
     among them) run as usual; an object reachable only through a reference cycle is not
     finalized, so every file the entry points write is closed before this (``with`` blocks,
     ``formats``' atomic writers)."""
