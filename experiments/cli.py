@@ -10,7 +10,6 @@ gives the config tree the results folder's resolvers every entry point needs.
 from __future__ import annotations
 
 import contextlib
-import gc
 import os
 import re
 import shlex
@@ -108,14 +107,7 @@ def bad_input_exits() -> Iterator[None]:
 
 def main(entry: Callable[[], int | None]) -> None:
     """Run ``entry`` and exit with its status (None: 0), with ``BAD_INPUT`` and one line for
-    bad input, or with ``INTERRUPTED`` and one line after Ctrl-C.
-
-    Before it exits, the objects still alive are frozen (``gc.freeze``), so that the
-    interpreter's last garbage collection does not walk everything the run has loaded (pandas,
-    scipy, numba, matplotlib). ``atexit`` handlers (the logs'
-    among them) run as usual; an object reachable only through a reference cycle is not
-    finalized, so every file the entry points write is closed before this (``with`` blocks,
-    ``formats``' atomic writers)."""
+    bad input, or with ``INTERRUPTED`` and one line after Ctrl-C."""
     try:
         status = entry()
     except BAD_INPUT_ERRORS as error:
@@ -126,7 +118,6 @@ def main(entry: Callable[[], int | None]) -> None:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         status = INTERRUPTED
-    gc.freeze()
     sys.exit(status or 0)
 
 

@@ -37,10 +37,7 @@ FORKS = sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_s
 """Whether ``fork_map`` forks on this platform (see the module's doc)."""
 
 PARALLEL_LAUNCHERS = ("forked", "joblib")
-"""Launchers that run ``hydra.launcher.n_jobs`` workers on the sweep's own machine."""
-
-ONE_PER_CORE = ("ray",)
-"""Launchers that run one job per core of the sweep's own machine (a Ray started there)."""
+"""Launchers that run ``hydra.launcher.n_jobs`` workers on the sweep's own host."""
 
 PR_SET_PDEATHSIG = 1
 """prctl(2) option: the signal the kernel sends a process when the thread that forked it ends."""
@@ -64,19 +61,20 @@ def cores(n_jobs: int) -> int:
     return cpu_count() if n_jobs == -1 else n_jobs
 
 
+def valid_n_jobs(n_jobs: Any) -> bool:
+    """Whether ``n_jobs`` is a worker count: a whole number >= 1, or -1 for one per core."""
+    whole = isinstance(n_jobs, int) and not isinstance(n_jobs, bool)
+    return whole and (n_jobs >= 1 or n_jobs == -1)
+
+
 def workers(master: DictConfig) -> int:
-    """How many jobs of the sweep whose master config is ``master`` run at once on its own
-    machine: the forked or joblib launcher's ``n_jobs``, one per core on Ray; 1 for the basic
-    launcher, submitit (a process per job), or a value ``preflight.plan`` refuses."""
+    """How many workers the sweep whose master config is ``master`` runs on its own host: the
+    forked or joblib launcher's ``n_jobs``; 1 for another launcher (the basic one, submitit's
+    process per job, a Ray or SLURM cluster whose size the sweep does not know) or a bad
+    ``n_jobs`` (which ``preflight.plan`` refuses)."""
     launcher = OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher")
-    if launcher in ONE_PER_CORE:
-        return cores(-1)
-    if launcher not in PARALLEL_LAUNCHERS:
-        return 1
     n_jobs = OmegaConf.select(master, "hydra.launcher.n_jobs")
-    if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
-        return 1
-    return cores(n_jobs)
+    return cores(n_jobs) if launcher in PARALLEL_LAUNCHERS and valid_n_jobs(n_jobs) else 1
 
 
 def fork_map(function: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:

@@ -25,14 +25,14 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
 from experiments import cli, interrupts
-from sandbox.params import ConfigError, Rule
+from sandbox.params import ConfigError
 
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
 
-N_JOBS = Rule(int, ge=-1)
-"""The forked and joblib launchers' worker count: -1 for one per core, else at least 1 (0 is
-refused below)."""
+GRID_SWEEPERS = ("basic", "checked")
+"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic sweeper, and ours
+(``conf/hydra/sweeper/checked.yaml``), which launches the same jobs."""
 
 
 def overrides_of(argv: Sequence[str]) -> list[str] | None:
@@ -82,7 +82,7 @@ def plan(
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node), which raises ``ConfigError`` for bad input; then check the launcher, the results
     folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
-    Hydra flags or a sweeper other than Hydra's basic one is configured. Jobs that differ only in
+    Hydra flags or a sweeper other than ``GRID_SWEEPERS`` is configured. Jobs that differ only in
     plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
     composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
     command line, if the caller has it."""
@@ -95,7 +95,7 @@ def plan(
     with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
-        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
+        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") not in GRID_SWEEPERS:
             return None
         if multirun:
             jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
@@ -209,16 +209,11 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 def _check_launcher(master: DictConfig) -> None:
     """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
     per core."""
-    from experiments.pool import PARALLEL_LAUNCHERS
+    from experiments.pool import PARALLEL_LAUNCHERS, valid_n_jobs
 
-    if master.hydra.runtime.choices.get("hydra/launcher") not in PARALLEL_LAUNCHERS:
-        return
     n_jobs = master.hydra.launcher.get("n_jobs")
-    try:
-        good = N_JOBS.check(n_jobs, "hydra.launcher.n_jobs") != 0
-    except ConfigError:
-        good = False
-    if not good:
+    parallel = master.hydra.runtime.choices.get("hydra/launcher") in PARALLEL_LAUNCHERS
+    if parallel and not valid_n_jobs(n_jobs):
         raise ConfigError(
             f"hydra.launcher.n_jobs={n_jobs} must be a whole number >= 1, or -1 for one per core"
         )

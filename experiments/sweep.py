@@ -149,10 +149,10 @@ def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
     """Seeds per job for ``chunk=auto``: enough jobs for ``JOBS_PER_WORKER`` per worker of the
     launcher (``pool.workers``), each condition's seeds split alike; None (one job per
     condition) when the grid has that many conditions already, for one worker, for a swept
-    ``seeds=`` and for a sweeper other than Hydra's basic one."""
+    ``seeds=`` and for a sweeper other than ``preflight.GRID_SWEEPERS``."""
     workers = pool.workers(master)
-    basic = master.hydra.runtime.choices.get("hydra/sweeper") == "basic"
-    if workers <= 1 or not basic or master.hydra.mode != RunMode.MULTIRUN:
+    grid = master.hydra.runtime.choices.get("hydra/sweeper") in preflight.GRID_SWEEPERS
+    if workers <= 1 or not grid or master.hydra.mode != RunMode.MULTIRUN:
         return None
     jobs = preflight.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
     if jobs is None or len({o for j in jobs for o in j if o.startswith("seeds=")}) > 1:

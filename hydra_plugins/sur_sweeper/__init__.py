@@ -1,0 +1,1 @@
+"""SUR Sandbox's Hydra sweeper (``hydra/sweeper=checked``), found by Hydra's plugin scan."""
