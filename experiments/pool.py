@@ -1,17 +1,14 @@
 """Forked worker processes: how a sweep runs its jobs, and draws its figures, on every core.
 
-A process forked from the sweep's main process starts with everything the main process holds:
-the modules it imported, the kernels the checks loaded and the data it gathered. The forked
-launcher (``hydra/launcher=forked``, ``hydra_plugins/sur_launcher``) forks its workers once the
-checks have run, so that no worker imports the project again or is sent anything but the index
-of its next job; the aggregate draws the figures the same way, each worker finding the episodes
-in its memory.
-
-``fork_map`` is a small pool of its own, not ``concurrent.futures``': no thread runs in the
-main process (a fork copies no thread, and a lock one held would stay locked in the child), a
-worker that dies is named, and one interrupted sweep ends every worker at once, through pipes
-it owns. Only Linux forks here: on macOS a forked process may crash in the system's libraries,
-and Windows cannot fork. Elsewhere ``fork_map`` runs everything in the calling process, in order.
+A forked process starts with everything its parent holds: the modules, the kernels the checks
+loaded, the episodes gathered. The forked launcher (``hydra_plugins/sur_launcher``) forks its
+workers once the sweep's checks have run, so that no worker imports the project again or is
+sent more than its next job's index; the aggregate draws the figures the same way.
+``fork_map`` is a pool of its own, not ``concurrent.futures``': no thread runs in the main
+process (a fork copies no thread, and a lock one held would stay locked in the child), a worker
+that dies is named, and an interrupted sweep ends every worker at once, through pipes it owns.
+Only Linux forks here (on macOS a forked process may crash in the system's libraries; Windows
+cannot fork); elsewhere ``fork_map`` runs everything in the calling process, in order.
 """
 
 from __future__ import annotations

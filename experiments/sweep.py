@@ -6,19 +6,16 @@
 ``agent=fuzzy,basic,apf,random``, ``obstacle_speed=0.1,0.3``, ``sonar=noisy``,
 ``sonar.noise_std_m=0,0.01``, ``seeds=10``); a study is ``experiment=paper_fig8``.
 
-Before Hydra launches anything, every job's config is composed and its environment and
-controller built once (``preflight.plan``), and ``reference`` must name one of the sweep's
-agents, so bad input stops the sweep with one line. The sweep folder is fixed then and handed
-to Hydra, so that the exit status and a Ctrl-C's resume command come from that folder's own
-files. Each Hydra job is one condition, or one chunk of a condition's seeds (``chunked``), and
-runs ``job.run_job`` in the launcher's workers: by default processes forked from this one once
-the checks have run, one per core (``hydra/launcher=forked``, ``experiments.pool``); or
-``hydra/launcher=joblib|basic|submitit_local|submitit_slurm|ray``. A worker on the sweep's own
-host exits within a second once the sweep's main process is gone. Results go to
-``results/<name>/<timestamp>_<pid>/`` and the ``Aggregate`` callback writes the tables.
-Exit status: 0, 1 if a job failed (the tables hold the others) or a worker was killed (no
-tables; with the command that resumes the sweep), 2 for bad input, 130 after Ctrl-C (with
-the command that resumes the sweep).
+Before Hydra launches anything, every job is composed and checked (``preflight.plan``) and
+``reference`` must name an agent of the sweep: bad input stops the sweep with one line. The
+sweep folder is fixed then and handed to Hydra, so that the exit status and a stop's resume
+command come from that folder's files. Each Hydra job is one condition, or one chunk of its
+seeds (``chunked``), run by ``job.run_job`` in the launcher's workers: by default one forked
+process per core (``hydra/launcher=forked``); or ``joblib``, ``basic``, ``submitit_local``,
+``submitit_slurm``, ``ray``. A worker on the sweep's host exits within a second of the sweep's
+main process. The ``Aggregate`` callback writes the tables into the sweep folder. Exit status:
+0; 1 if a job failed (the tables hold the others); 2 for bad input; after a stop, with the
+command that resumes the sweep, 1 if a worker was killed and 130 after Ctrl-C.
 """
 
 from __future__ import annotations
