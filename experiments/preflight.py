@@ -1,11 +1,9 @@
 """Every job of a run or sweep composed and checked before anything runs, and resume checks.
 
-Bad input must stop a run before any folder is made or ``results/latest`` moves: ``plan``
-composes every job of a run or sweep with Hydra's public compose API and the override parser,
-checks each one (the entry point's ``check``, which builds the job's environment and controller
-once without stepping them: a dry build), checks the launcher's settings, that the results
-folder can be written, and that a resumed sweep folder was run with the same overrides. Only
-then does the entry point hand over to Hydra.
+Bad input must stop a run before any folder is made or ``results/latest`` moves. ``plan``
+composes every job with Hydra's public compose API, checks each (the entry point's ``check``:
+a dry build of the job's environment and controller), the launcher's settings, that the results
+folder can be written, and that a resumed sweep folder was run with the same overrides.
 """
 
 from __future__ import annotations
@@ -65,8 +63,8 @@ def grid(params: dict[str, Any], overrides: Sequence[str]) -> list[list[str]] | 
 
 @dataclasses.dataclass
 class Plan:
-    """What ``preflight`` found: every job's overrides and composed config (without its
-    ``hydra`` node), the run or sweep folder, and whether it is a sweep."""
+    """What ``plan`` found: every job's overrides and composed config (without its ``hydra``
+    node), the run or sweep folder, and whether it is a sweep."""
 
     jobs: list[tuple[list[str], DictConfig]]
     folder: Path
@@ -80,12 +78,11 @@ def plan(
     master: DictConfig | None = None,
 ) -> Plan | None:
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
-    node), which raises ``ConfigError`` for bad input; then check the launcher, the results
-    folder and, for a resumed sweep, its overrides. None (nothing checked) when ``argv`` holds
-    Hydra flags or a sweeper other than ``GRID_SWEEPERS`` is configured. Jobs that differ only in
-    plain values of top-level keys (``value_keys``: ``obstacles=20,30``, ``part=0,1,2``) are
-    composed once: those values are set on a copy. ``master`` is ``master_config`` of the same
-    command line, if the caller has it."""
+    node; it raises ``ConfigError`` for bad input), then the launcher, the results folder and a
+    resumed sweep's overrides. None (nothing checked) for Hydra flags in ``argv`` or a sweeper
+    not in ``GRID_SWEEPERS``. Jobs that differ only in plain values of top-level keys
+    (``obstacles=20,30``, ``part=0,1,2``) are composed once (``_composed``). ``master``:
+    ``master_config`` of the same command line, if the caller has it."""
     from hydra import initialize_config_module
 
     overrides = overrides_of(argv)
@@ -104,7 +101,7 @@ def plan(
         if jobs is None:
             return None
         composed: dict[tuple[str, ...], DictConfig] = {}
-        replayed = value_keys(master)
+        replayed = value_keys(master)  # keys set on a copy, not composed
         checked = [
             (job, _checked(_composed(config_name, job, replayed, composed), job, check, multirun))
             for job in jobs
@@ -128,9 +125,9 @@ def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
 
 
 def value_keys(master: DictConfig) -> set[str]:
-    """The top-level keys of ``master`` that hold values (``seeds``, ``obstacles``, ``part``),
-    not the node of a config group (``agent``, ``sensor``) nor Hydra's: setting one on a
-    composed config is what composing with its override does. Inside a Hydra initialize."""
+    """The top-level keys of ``master`` that hold values (``seeds``, ``part``), not a config
+    group's node (``agent``): setting one on a composed config is what composing with its
+    override does. Inside a Hydra initialize."""
     from hydra.core.global_hydra import GlobalHydra
 
     groups = set(GlobalHydra.instance().config_loader().list_groups(""))
@@ -150,10 +147,12 @@ def _composed(
     replayed: Sequence[str],
     cache: dict[tuple[str, ...], DictConfig],
 ) -> DictConfig:
-    """Job ``job``'s config without the ``hydra`` node. It is composed without the plain
-    overrides of ``replayed`` keys that no other override touches (once per set of the other
-    overrides, kept in ``cache``) and those values are set on a copy: what composing with them
-    gives, as they are values of the primary config and no choices."""
+    """Job ``job``'s config without the ``hydra`` node. It is composed without its plain
+    overrides (no +, ++, ~, package or sweep) of ``replayed`` keys that no other override
+    touches, once per set of the other overrides (kept in ``cache``), and those values are set
+    on a copy: what composing with them gives, as they are values of the primary config and no
+    choices. A key set in parts (``target=[1,2] target.0=5``) is composed, as Hydra applies
+    such overrides in their order."""
     from hydra import compose
 
     parsed = OverridesParser.create().parse_overrides(list(job))
@@ -161,7 +160,10 @@ def _composed(
     replay = [
         o
         for o, key in zip(parsed, keys, strict=True)
-        if _plain(o) and key in replayed and not _touched_elsewhere(key, keys)
+        if key in replayed
+        and sum(k == key or k.startswith(f"{key}.") for k in keys) == 1
+        and not (o.is_sweep_override() or o.is_add() or o.is_force_add() or o.is_delete())
+        and o.package is None
     ]
     rest = tuple(o.input_line for o in parsed if o not in replay)
     if rest not in cache:
@@ -173,24 +175,6 @@ def _composed(
     for override in replay:
         OmegaConf.update(cfg, override.get_key_element(), override.value())
     return cfg
-
-
-def _touched_elsewhere(key: str, keys: Sequence[str]) -> bool:
-    """Whether another override of ``keys`` also sets ``key`` or a part of it
-    (``target.0=5`` beside ``target=[1,2]``): Hydra applies them in their order, so ``key``
-    is composed with them, not set afterwards."""
-    return sum(k == key or k.startswith(f"{key}.") for k in keys) > 1
-
-
-def _plain(override: Override) -> bool:
-    """Whether ``override`` sets one value of an existing key (no +, ++, ~, package or sweep)."""
-    return not (
-        override.is_sweep_override()
-        or override.is_add()
-        or override.is_force_add()
-        or override.is_delete()
-        or override.package is not None
-    )
 
 
 def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConfig:
@@ -220,9 +204,8 @@ def _check_launcher(master: DictConfig) -> None:
 
 
 def _check_writable(folder: Path) -> None:
-    """Refuse a results folder that cannot be made or written (``$SUR_RESULTS`` on a read-only
-    mount, under a file, in /proc): found now, before the run starts. Nothing is created but
-    a temporary file, in the nearest folder that exists."""
+    """Refuse a results folder that cannot be made or written (``$SUR_RESULTS`` read-only,
+    under a file, in /proc). Nothing is created but a temporary file in the nearest folder."""
     place = folder
     while not place.exists() and place != place.parent:
         place = place.parent

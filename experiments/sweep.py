@@ -12,10 +12,10 @@ sweep folder is fixed then and handed to Hydra, so that the exit status and a st
 command come from that folder's files. Each Hydra job is one condition, or one chunk of its
 seeds (``chunked``), run by ``job.run_job`` in the launcher's workers: by default one forked
 process per core (``hydra/launcher=forked``); or ``joblib``, ``basic``, ``submitit_local``,
-``submitit_slurm``, ``ray``. A worker on the sweep's host exits within a second of the sweep's
-main process. The ``Aggregate`` callback writes the tables into the sweep folder. Exit status:
-0; 1 if a job failed (the tables hold the others); 2 for bad input; after a stop, with the
-command that resumes the sweep, 1 if a worker was killed and 130 after Ctrl-C.
+``submitit_slurm``, ``ray``. A worker on the sweep's host exits within a second once the
+sweep's main process is gone. The ``Aggregate`` callback writes the tables. Exit status: 0; 1
+if a job failed (the tables hold the others); 2 for bad input; after a stop, with the command
+that resumes the sweep, 1 if a worker was killed and 130 after Ctrl-C.
 """
 
 from __future__ import annotations
@@ -50,8 +50,7 @@ WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
 
 JOBS_PER_WORKER = 4
-"""With ``chunk=auto``, a sweep of fewer conditions than this many per worker splits each
-condition's seeds into chunks to make that many jobs: a worker that ends one finds another
+"""Jobs per worker that ``chunk=auto`` makes at least: a worker that ends one finds another
 waiting until near the end, so that none idles long while the last jobs run."""
 
 
@@ -70,10 +69,9 @@ def run_one(cfg: DictConfig) -> None:
 
 
 def exit_with_sweep() -> None:
-    """In a worker process on the sweep's own host (forked, joblib, submitit_local, a local
-    Ray), end the process within a second once the sweep's main process is gone (``kill -9``),
-    instead of running the queued jobs and idling. Jobs in the main process itself, or on another
-    host (SLURM, a Ray cluster), are left alone."""
+    """In a worker process on the sweep's host (joblib, submitit_local, a local Ray; forked ones
+    die with it anyway), exit within a second once the sweep's main process is gone (``kill
+    -9``) instead of running queued jobs. The main process, or another host, is left alone."""
     host, _, pid = os.environ.get(MAIN_PID, "").rpartition(":")
     if not pid.isdigit() or host != socket.gethostname() or int(pid) == os.getpid():
         return
@@ -107,9 +105,8 @@ def alive(pid: int) -> bool:
 
 
 def check_reference(plan: preflight.Plan, argv: list[str]) -> None:
-    """``reference=`` given on the command line must be the label of an agent of the sweep.
-    Left at its default and absent from a sweep of several agents, it only costs the
-    comparison table: a warning says so, and the sweep runs."""
+    """``reference=`` given on the command line must be the label of an agent of the sweep;
+    left at its default and absent, it costs the comparison table: a warning, and it runs."""
     reference = plan.jobs[0][1].get("reference")
     labels = sorted({job.agent_label(c, overrides) for overrides, c in plan.jobs})
     if reference is None or reference in labels:
@@ -122,9 +119,9 @@ def check_reference(plan: preflight.Plan, argv: list[str]) -> None:
 
 
 def chunked(argv: list[str], master: DictConfig) -> list[str]:
-    """``argv`` with ``part=0,1,..`` added (and the ``chunk=`` chosen) when each condition's
-    seeds are split into several jobs: by ``chunk=`` given, or by ``auto_chunk``. Resuming a
-    sweep folder keeps the chunks it was run with; ``part=`` given (a resume command) is kept."""
+    """``argv`` with ``part=0,1,..`` (and ``auto_chunk``'s ``chunk=``) added when each
+    condition's seeds are split into several jobs. A resumed folder keeps the chunks it was run
+    with; ``part=`` given (a resume command) is kept."""
     overrides = preflight.overrides_of(argv) or []
     if any(arg.split("=", 1)[0] == "part" for arg in overrides):
         return argv
@@ -143,10 +140,9 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
 
 
 def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
-    """Seeds per job for ``chunk=auto``: enough jobs for ``JOBS_PER_WORKER`` per worker of the
-    launcher (``pool.workers``), each condition's seeds split alike; None (one job per
-    condition) when the grid has that many conditions already, for one worker, for a swept
-    ``seeds=`` and for a sweeper other than ``preflight.GRID_SWEEPERS``."""
+    """Seeds per job for ``chunk=auto``: ``JOBS_PER_WORKER`` jobs per worker (``pool.workers``),
+    each condition's seeds split alike; None (one job per condition) when the grid has that
+    many conditions, one worker, a swept ``seeds=`` or a sweeper not in ``GRID_SWEEPERS``."""
     workers = pool.workers(master)
     grid = master.hydra.runtime.choices.get("hydra/sweeper") in preflight.GRID_SWEEPERS
     if workers <= 1 or not grid or master.hydra.mode != RunMode.MULTIRUN:
