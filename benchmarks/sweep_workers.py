@@ -2,8 +2,9 @@
 
 Runs ``python -m experiments.sweep obstacles=20,30 hydra.launcher.n_jobs=N`` (or the sweep
 ``--sweep``) for N = 1 and 2 in alternating rounds, each into its own temporary results root,
-and prints every wall time, the medians and their ratio. All runs must write the same
-``episodes.csv``, byte for byte, or the benchmark fails.
+and prints every wall time, the medians and their ratio. With the default ``chunk=auto`` the
+two-worker sweep splits its conditions' seeds into chunks, the one-worker sweep does not. All
+runs must write the same ``episodes.csv``, byte for byte, or the benchmark fails.
 
 The ceiling: the same jobs' episodes, composed and run in one plain process (no Hydra launcher,
 no tables or figures), alone and two copies at once, in the same alternating rounds. Two copies
