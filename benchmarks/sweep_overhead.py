@@ -6,11 +6,13 @@ steps one by one, with the project's own functions, for ``--rounds`` rounds, and
 time of each: the first round's apart, as it loads what later rounds find loaded, and the
 median of the others.
 
-- before: importing ``experiments.sweep``; composing the master config
-  (``preflight.master_config``); the checks (``preflight.plan``: the jobs' compositions, and
-  each job's ``check``, a dry build of its environment and agent, timed one by one); one more
-  composition of the sweep's config, as ``hydra.main`` makes two (for the run mode, then for
-  the multirun);
+- before (with the chunks of two workers, ``chunk=auto``): importing ``experiments.sweep``;
+  composing the master config (``preflight.master_config``); the checks (``preflight.plan``:
+  the jobs' compositions, and each job's ``check``, a dry build of its environment and agent,
+  timed one by one); one more composition of the sweep's config, as ``hydra.main`` makes two
+  (for the run mode, then for the multirun); every job composed once more, what Hydra's basic
+  sweeper does before the launch and ``hydra/sweeper=checked`` leaves out (and about what the
+  checks would cost if they composed each job instead of each condition once);
 - after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
   default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
   figures drawn by one and by two forked workers (``aggregate.figures``).
@@ -37,7 +39,7 @@ from typing import Any
 sys.path.remove(str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-SWEEP = ["obstacles=20,30"]  # the default sweep, as `make sweep` runs it
+SWEEP = ["obstacles=20,30", "hydra.launcher.n_jobs=2"]  # the default sweep on two workers
 
 
 def timed(step: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[float, Any]:
@@ -51,23 +53,28 @@ def before(steps: dict[str, list[float]]) -> None:
     """One round of the steps of the sweep's main process before its launch, into ``steps``."""
     from hydra import compose, initialize_config_module
 
-    from experiments import job, preflight
+    from experiments import job, preflight, sweep
 
     seconds, master = timed(preflight.master_config, "sweep", SWEEP)
     steps.setdefault("master config (preflight.master_config)", []).append(seconds)
+    argv = sweep.chunked(list(SWEEP), master)  # the chunks of two workers (chunk=auto)
     checks: list[float] = []
     built: set[str] = set()  # what the round's checks built, shared by its jobs as in a sweep
 
     def check(cfg: Any) -> None:
         checks.append(timed(job.check, cfg, built)[0])
 
-    seconds, _ = timed(preflight.plan, "sweep", SWEEP, check, master)
+    seconds, plan = timed(preflight.plan, "sweep", argv, check, master)
     steps.setdefault("checks (preflight.plan), all of it", []).append(seconds)
     steps.setdefault("  of it, the jobs' check calls", []).append(sum(checks))
     steps.setdefault("  of it, the first job's check", []).append(checks[0])
     with initialize_config_module(preflight.CONFIG_MODULE, version_base="1.3"):
         seconds, _ = timed(compose, "sweep", [], return_hydra_config=True)
-    steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
+        steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
+        every = [overrides for overrides, _ in plan.jobs]
+        seconds, _ = timed(lambda: [compose("sweep", o, return_hydra_config=True) for o in every])
+    name = f"every one of the {len(every)} jobs composed (what hydra/sweeper=basic adds)"
+    steps.setdefault(name, []).append(seconds)
 
 
 def after(steps: dict[str, list[float]], folder: Path) -> None:
