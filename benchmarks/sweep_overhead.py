@@ -17,7 +17,8 @@ median of the others.
   default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
   figures drawn by one and by two forked workers (``aggregate.figures``).
 
-Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30]``.
+Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30] [--sweep agent=fuzzy
+obstacles=30 hydra.launcher.n_jobs=2]``.
 """
 
 from __future__ import annotations
@@ -49,15 +50,15 @@ def timed(step: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[float, A
     return time.perf_counter() - start, result
 
 
-def before(steps: dict[str, list[float]]) -> None:
+def before(steps: dict[str, list[float]], args: list[str]) -> None:
     """One round of the steps of the sweep's main process before its launch, into ``steps``."""
     from hydra import compose, initialize_config_module
 
     from experiments import job, preflight, sweep
 
-    seconds, master = timed(preflight.master_config, "sweep", SWEEP)
+    seconds, master = timed(preflight.master_config, "sweep", args)
     steps.setdefault("master config (preflight.master_config)", []).append(seconds)
-    argv = sweep.chunked(list(SWEEP), master)  # the chunks of two workers (chunk=auto)
+    argv = sweep.chunked(list(args), master)  # the chunks of two workers (chunk=auto)
     checks: list[float] = []
     built: set[str] = set()  # what the round's checks built, shared by its jobs as in a sweep
 
@@ -105,16 +106,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3, help="rounds of each step")
     parser.add_argument("--seeds", type=int, default=30, help="episodes per condition")
+    parser.add_argument("--sweep", nargs="*", default=SWEEP, help="the sweep's overrides")
     options = parser.parse_args()
     seconds, _ = timed(importlib.import_module, "experiments.sweep")
-    print(f"python -m experiments.sweep {' '.join(SWEEP)}, its main process")
+    print(f"python -m experiments.sweep {' '.join(options.sweep)}, its main process")
     print(f"before the launch: import experiments.sweep {seconds:.2f} s")
     steps: dict[str, list[float]] = {}
     for _ in range(options.rounds):
-        before(steps)
+        before(steps, options.sweep)
     report(steps)
     with tempfile.TemporaryDirectory() as root:
-        command = [sys.executable, "-m", "experiments.sweep", *SWEEP, f"seeds={options.seeds}"]
+        command = [sys.executable, "-m", "experiments.sweep", *options.sweep]
+        command.append(f"seeds={options.seeds}")
         env = {**os.environ, "SUR_RESULTS": root}
         subprocess.run(command, env=env, check=True, stdout=subprocess.DEVNULL)
         print(f"after the last job ({options.seeds} seeds per condition):")
