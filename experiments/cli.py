@@ -48,13 +48,10 @@ QUOTING = (
 
 
 def register_resolvers() -> None:
-    """Register ``${results_root:}`` and ``${run_id:}``, used by ``conf/hydra/default.yaml``.
-
-    ``results_root`` is ``$SUR_RESULTS`` or ``./results``, made absolute against the working
-    directory; ``run_id`` is this process's id, so that two runs started in the same second get
-    different folders. Both are cached: the jobs of a sweep, wherever they run, copy the main
-    process's values with Hydra's config cache.
-    """
+    """Register ``${results_root:}`` (``$SUR_RESULTS`` or ``./results``, made absolute) and
+    ``${run_id:}`` (this process's id: two runs started in the same second get different
+    folders), used by ``conf/hydra/default.yaml``. Both are cached: a sweep's jobs, wherever
+    they run, copy the main process's values with Hydra's config cache."""
     resolvers = {
         "results_root": lambda: os.path.abspath(os.environ.get("SUR_RESULTS", "results")),
         "run_id": lambda: str(os.getpid()),

@@ -1,17 +1,14 @@
 """Ctrl-C held back while Hydra and OmegaConf work, let through where the project's code runs.
 
-Python raises Ctrl-C as a ``KeyboardInterrupt`` at whatever line runs. Raised inside OmegaConf's
-bookkeeping (a config's flags set, then restored in a ``finally``), it leaves a node half-made,
-and the restoring code fails with an unrelated error (``'NoneType' object has no attribute
-'_invalidate_flags_cache'``), which Hydra reports as a failed run with exit status 1. So the
-entry points hold Ctrl-C back (``held``) while Hydra composes, checks and starts jobs, and let
-it through (``let_through``) in the project's own long parts: a job's episodes, the main
-process's wait for its workers, the aggregate, a training run. A Ctrl-C held back is raised as
-soon as such a part starts, at a ``checkpoint``, or when the held block ends: a moment later,
-never lost. A Ctrl-C let through is recorded too, until it leaves the part: where
-Python drops the exception (it came during a finalizer the garbage collector ran, such as
-a physics space's), it is raised at the next ``checkpoint`` or when the part ends, and Python's
-report of the dropped exception (a traceback on stderr) is left out.
+A ``KeyboardInterrupt`` raised inside OmegaConf's bookkeeping (a config's flags set, then
+restored in a ``finally``) leaves a node half-made; the restoring code then fails with an
+unrelated error, which Hydra reports as a failed run with exit status 1. So the entry points
+hold Ctrl-C back (``held``) while Hydra composes, checks and starts jobs, and let it through
+(``let_through``) in the project's own long parts: a job's episodes, the wait for the workers,
+the aggregate, a training run. A held Ctrl-C is raised as soon as such a part starts, at a
+``checkpoint``, or when the held block ends: never lost. One let through that Python drops (it
+came during a finalizer the garbage collector ran) is raised at the next ``checkpoint`` or when
+the part ends, and Python's report of it (a traceback on stderr) is left out.
 """
 
 from __future__ import annotations

@@ -44,10 +44,9 @@ END_GRACE_S = 5.0
 
 
 class WorkerDied(BaseException):
-    """A forked worker ended without sending back its item's result: killed (out of memory),
-    or crashed in compiled code. A ``BaseException``, as ``KeyboardInterrupt`` is, so that it
-    passes Hydra's report of a job's errors and reaches the sweep's entry point, which says in
-    one line what happened and how to resume."""
+    """A forked worker ended without sending back its item's result (killed, out of memory, or
+    crashed in compiled code): a ``BaseException``, so that it passes Hydra's report of a job's
+    errors and reaches the sweep's entry point, which says so in one line."""
 
 
 def cores(n_jobs: int) -> int:
@@ -65,10 +64,9 @@ def valid_n_jobs(n_jobs: Any) -> bool:
 
 
 def workers(master: DictConfig) -> int:
-    """How many workers the sweep whose master config is ``master`` runs on its own host: the
-    forked or joblib launcher's ``n_jobs``; 1 for another launcher (the basic one, submitit's
-    process per job, a Ray or SLURM cluster whose size the sweep does not know) or a bad
-    ``n_jobs`` (which ``preflight.plan`` refuses)."""
+    """How many workers the sweep of master config ``master`` runs on its host: the forked or
+    joblib launcher's ``n_jobs``; else 1 (basic, submitit's process per job, a Ray or SLURM
+    cluster whose size the sweep does not know, or a bad ``n_jobs``)."""
     launcher = OmegaConf.select(master, "hydra.runtime.choices.hydra/launcher")
     n_jobs = OmegaConf.select(master, "hydra.launcher.n_jobs")
     return cores(n_jobs) if launcher in PARALLEL_LAUNCHERS and valid_n_jobs(n_jobs) else 1
@@ -78,12 +76,11 @@ def fork_map(function: Callable[[T], R], items: Sequence[T], workers: int) -> li
     """``[function(item) for item in items]``, run by up to ``workers`` processes forked from
     this one, each taking the next waiting item when it ends one.
 
-    ``function`` and ``items`` reach the workers through the fork: nothing is pickled but the
-    results and the items' indices. An exception of ``function`` is raised here, the first one
-    met; a worker that dies raises ``WorkerDied``. Workers ignore Ctrl-C, and die with this
-    process; interrupted (Ctrl-C reaches its wait even inside ``interrupts.held``) or failing,
-    it ends them before it raises. With one worker or one item, or no fork (``FORKS``),
-    everything runs here, in order."""
+    ``function`` and ``items`` reach the workers through the fork: only results and indices are
+    pickled. The first exception of ``function`` is raised here; a worker that dies raises
+    ``WorkerDied``. Workers ignore Ctrl-C and die with this process; interrupted (even inside
+    ``interrupts.held``) or failing, it ends them before it raises. With one worker or item,
+    or no fork (``FORKS``), everything runs here, in order."""
     if workers <= 1 or len(items) <= 1 or not FORKS:
         return [function(item) for item in items]
     results: list[Any] = [None] * len(items)

@@ -29,8 +29,7 @@ CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
 
 GRID_SWEEPERS = ("basic", "checked")
-"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic sweeper, and ours
-(``conf/hydra/sweeper/checked.yaml``), which launches the same jobs."""
+"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic one, and ours."""
 
 
 def overrides_of(argv: Sequence[str]) -> list[str] | None:
@@ -42,10 +41,9 @@ def overrides_of(argv: Sequence[str]) -> list[str] | None:
 
 
 def grid(params: dict[str, Any], overrides: Sequence[str]) -> list[list[str]] | None:
-    """The overrides of every job that Hydra's basic sweeper makes of ``hydra.sweeper.params``
-    and the command-line ``overrides``: their product, a key given on the command line
-    replacing its entry in ``params``; None for a ``glob()`` sweep, which needs the config
-    tree to expand."""
+    """The overrides of every job Hydra's basic sweeper makes of ``hydra.sweeper.params`` and
+    the command line's ``overrides`` (which replace a key's entry in ``params``): their
+    product; None for a ``glob()`` sweep, which needs the config tree to expand."""
     lines = [f"{key}={value}" for key, value in params.items()] + list(overrides)
     axes: dict[str, list[str]] = {}
     for override in OverridesParser.create().parse_overrides(lines):

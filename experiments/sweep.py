@@ -43,8 +43,7 @@ log = logging.getLogger(__name__)
 cli.register_resolvers()
 
 MAIN_PID = "SUR_SWEEP_MAIN"
-"""Environment variable ``<host>:<pid>`` of the sweep's main process, set by ``launch`` and so
-inherited by every worker process it starts on its own host."""
+"""Environment variable ``<host>:<pid>`` of the sweep's main process, which its workers inherit."""
 
 WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
@@ -192,11 +191,9 @@ def stopped(why: str, plan: preflight.Plan, argv: list[str]) -> str:
     """The line a stopped sweep leaves (Ctrl-C, a worker killed): ``why``, the jobs finished,
     and the exact command that resumes the sweep."""
     done = len(aggregate.finished_jobs(plan.folder))
-    main = sys.modules["__main__"]
-    module = getattr(getattr(main, "__spec__", None), "name", None) or "experiments.sweep"
+    resume = cli.command("experiments.sweep", argv)
     return (
-        f"{why}: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; "
-        f"resume with: {cli.command(module, argv)}"
+        f"{why}: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; resume with: {resume}"
     )
 
 

@@ -1,14 +1,11 @@
 """A sweep's jobs on every core, in processes forked from its main process.
 
 With ``hydra/launcher=forked`` each job runs as Hydra's basic launcher runs it (its config
-composed with its overrides, then ``run_job``), in one of ``n_jobs`` processes forked once the
-sweep's checks have run (``experiments.pool.fork_map``): a worker starts with every module,
-kernel and config the main process holds, and takes the next job when it ends one. Where the
-platform does not fork (not Linux), Hydra's joblib launcher runs the jobs, with the same
-``n_jobs``.
-
-Hydra's plugin scan imports this module in every Hydra process of the environment, so the
-project's own modules are imported only when the launcher runs.
+composed, then ``run_job``) in one of ``n_jobs`` processes forked once the sweep's checks have
+run (``experiments.pool.fork_map``): a worker starts with every module, kernel and config the
+main process holds, and takes the next job when it ends one. Where the platform does not fork
+(not Linux), Hydra's joblib launcher runs the jobs. Hydra's plugin scan imports this module in
+every Hydra process, so the project's own modules are imported only when the launcher runs.
 """
 
 from __future__ import annotations

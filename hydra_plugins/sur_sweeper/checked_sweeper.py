@@ -1,12 +1,11 @@
 """The basic sweeper's grid, launched without composing every job once more first.
 
-Hydra's basic sweeper composes each job's config in the sweep's main process before it launches
-them, to find a job that does not compose; every worker then composes its job again. The sweep's
-entry point has composed and checked every job already (``experiments.preflight.plan``), so
-``hydra/sweeper=checked`` launches the same grid (``preflight.grid``: ``params`` and the command
-line's overrides, in the basic sweeper's order) as one batch, without that second composition.
-Built on Hydra's public ``Sweeper`` interface. Hydra's plugin scan imports this module in every
-Hydra process of the environment, so the project's own modules are imported only when it runs.
+Hydra's basic sweeper composes each job's config in the sweep's main process, one after the
+other, before it launches them; the sweep's entry point has composed and checked every job
+already (``experiments.preflight.plan``). ``hydra/sweeper=checked`` launches the same grid
+(``preflight.grid``, in the basic sweeper's order) as one batch, without that composition, on
+Hydra's public ``Sweeper`` interface. Hydra's plugin scan imports this module in every Hydra
+process, so the project's own modules are imported only when it runs.
 """
 
 from __future__ import annotations
