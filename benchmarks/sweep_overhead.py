@@ -11,8 +11,8 @@ median of the others.
   the jobs' compositions, and each job's ``check``, a dry build of its environment and agent,
   timed one by one); one more composition of the sweep's config, as ``hydra.main`` makes two
   (for the run mode, then for the multirun); every job composed once more, what Hydra's basic
-  sweeper does before the launch and ``hydra/sweeper=checked`` leaves out (and about what the
-  checks would cost if they composed each job instead of each condition once);
+  sweeper does before the launch (and about what the checks would cost if they composed each
+  job instead of each condition once);
 - after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
   default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
   figures drawn by one and by two forked workers (``aggregate.figures``).
@@ -74,7 +74,7 @@ def before(steps: dict[str, list[float]], args: list[str]) -> None:
         steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
         every = [overrides for overrides, _ in plan.jobs]
         seconds, _ = timed(lambda: [compose("sweep", o, return_hydra_config=True) for o in every])
-    name = f"every one of the {len(every)} jobs composed (what hydra/sweeper=basic adds)"
+    name = f"every one of the {len(every)} jobs composed (Hydra's basic sweeper, before the launch)"
     steps.setdefault(name, []).append(seconds)
 
 

@@ -13,8 +13,6 @@ defaults:
   - override hydra/launcher: forked   # one forked worker per core (hydra.launcher.n_jobs=-1;
                                       # conf/hydra/launcher/forked.yaml); or joblib, basic,
                                       # submitit_local, submitit_slurm, ray
-  - override hydra/sweeper: checked   # the basic sweeper's grid, not composed once more
-                                      # (conf/hydra/sweeper/checked.yaml)
 
 name: sweep                      # results/<name>/<timestamp>_<pid>/
 reference: fuzzy                 # agent label every other agent is compared against

@@ -28,9 +28,6 @@ from sandbox.params import ConfigError
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""
 
-GRID_SWEEPERS = ("basic", "checked")
-"""The ``hydra/sweeper`` choices whose jobs ``grid`` lists: Hydra's basic one, and ours."""
-
 
 def overrides_of(argv: Sequence[str]) -> list[str] | None:
     """The overrides among ``argv``, or None when Hydra flags (``--cfg``, ``--help``, another
@@ -78,7 +75,7 @@ def plan(
     """Compose every job of the run or sweep and ``check`` its config (without the ``hydra``
     node; it raises ``ConfigError`` for bad input), then the launcher, the results folder and a
     resumed sweep's overrides. None (nothing checked) for Hydra flags in ``argv`` or a sweeper
-    not in ``GRID_SWEEPERS``. Jobs that differ only in plain values of top-level keys
+    other than Hydra's basic one. Jobs that differ only in plain values of top-level keys
     (``obstacles=20,30``, ``part=0,1,2``) are composed once (``_composed``). ``master``:
     ``master_config`` of the same command line, if the caller has it."""
     from hydra import initialize_config_module
@@ -90,7 +87,7 @@ def plan(
     with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
         master = _master(config_name, parsed) if master is None else master
         multirun = master.hydra.mode == RunMode.MULTIRUN
-        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") not in GRID_SWEEPERS:
+        if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
             return None
         if multirun:
             jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)

@@ -141,10 +141,10 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
 def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
     """Seeds per job for ``chunk=auto``: ``JOBS_PER_WORKER`` jobs per worker (``pool.workers``),
     each condition's seeds split alike; None (one job per condition) when the grid has that
-    many conditions, one worker, a swept ``seeds=`` or a sweeper not in ``GRID_SWEEPERS``."""
+    many conditions, one worker, a swept ``seeds=`` or a sweeper other than Hydra's basic one."""
     workers = pool.workers(master)
-    grid = master.hydra.runtime.choices.get("hydra/sweeper") in preflight.GRID_SWEEPERS
-    if workers <= 1 or not grid or master.hydra.mode != RunMode.MULTIRUN:
+    basic = master.hydra.runtime.choices.get("hydra/sweeper") == "basic"
+    if workers <= 1 or not basic or master.hydra.mode != RunMode.MULTIRUN:
         return None
     jobs = preflight.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
     if jobs is None or len({o for j in jobs for o in j if o.startswith("seeds=")}) > 1:

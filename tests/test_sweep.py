@@ -200,7 +200,6 @@ def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_pa
         "forked1": ["hydra.launcher.n_jobs=1"],  # the default launcher, in the main process
         "forked2": ["hydra.launcher.n_jobs=2"],
         "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
-        "basic_sweeper": ["hydra/sweeper=basic", "hydra.launcher.n_jobs=2"],
         "submitit": ["hydra/launcher=submitit_local"],
         "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
         "chunks_forked2": ["chunk=1", "hydra.launcher.n_jobs=2"],
