@@ -6,15 +6,19 @@ steps one by one, with the project's own functions, for ``--rounds`` rounds, and
 time of each: the first round's apart, as it loads what later rounds find loaded, and the
 median of the others.
 
-- before: importing ``experiments.sweep``; composing the master config (``cli.master_config``);
-  the checks (``cli.preflight``: the jobs' compositions, and each job's ``check``, a dry build
-  of its environment and agent, timed one by one); one more composition of the sweep's config,
-  as ``hydra.main`` makes two (for the run mode, then for the multirun);
+- before (with the chunks of two workers, ``chunk=auto``): importing ``experiments.sweep``;
+  composing the master config (``preflight.master_config``); the checks (``preflight.plan``:
+  the jobs' compositions, and each job's ``check``, a dry build of its environment and agent,
+  timed one by one); one more composition of the sweep's config, as ``hydra.main`` makes two
+  (for the run mode, then for the multirun); every job composed once more, what Hydra's basic
+  sweeper does before the launch (and about what the checks would cost if they composed each
+  job instead of each condition once);
 - after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
-  default launcher): collecting the job folders (``callbacks.collect``), the tables, and the
-  figures drawn by one and by two forked workers (``callbacks.figures``).
+  default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
+  figures drawn by one and by two forked workers (``aggregate.figures``).
 
-Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30]``.
+Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30] [--sweep agent=fuzzy
+obstacles=30 hydra.launcher.n_jobs=2]``.
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ from typing import Any
 sys.path.remove(str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-SWEEP = ["obstacles=20,30"]  # the default sweep, as `make sweep` runs it
+SWEEP = ["obstacles=20,30", "hydra.launcher.n_jobs=2"]  # the default sweep on two workers
 
 
 def timed(step: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[float, Any]:
@@ -46,34 +50,39 @@ def timed(step: Callable[..., Any], *args: Any, **kwargs: Any) -> tuple[float, A
     return time.perf_counter() - start, result
 
 
-def before(steps: dict[str, list[float]]) -> None:
+def before(steps: dict[str, list[float]], args: list[str]) -> None:
     """One round of the steps of the sweep's main process before its launch, into ``steps``."""
     from hydra import compose, initialize_config_module
 
-    from experiments import cli, job
+    from experiments import job, preflight, sweep
 
-    seconds, master = timed(cli.master_config, "sweep", SWEEP)
-    steps.setdefault("master config (cli.master_config)", []).append(seconds)
+    seconds, master = timed(preflight.master_config, "sweep", args)
+    steps.setdefault("master config (preflight.master_config)", []).append(seconds)
+    argv = sweep.chunked(list(args), master)  # the chunks of two workers (chunk=auto)
     checks: list[float] = []
     built: set[str] = set()  # what the round's checks built, shared by its jobs as in a sweep
 
     def check(cfg: Any) -> None:
         checks.append(timed(job.check, cfg, built)[0])
 
-    seconds, _ = timed(cli.preflight, "sweep", SWEEP, check, master)
-    steps.setdefault("checks (cli.preflight), all of it", []).append(seconds)
+    seconds, plan = timed(preflight.plan, "sweep", argv, check, master)
+    steps.setdefault("checks (preflight.plan), all of it", []).append(seconds)
     steps.setdefault("  of it, the jobs' check calls", []).append(sum(checks))
     steps.setdefault("  of it, the first job's check", []).append(checks[0])
-    with initialize_config_module(cli.CONFIG_MODULE, version_base="1.3"):
+    with initialize_config_module(preflight.CONFIG_MODULE, version_base="1.3"):
         seconds, _ = timed(compose, "sweep", [], return_hydra_config=True)
-    steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
+        steps.setdefault("one more composition (hydra.main makes two)", []).append(seconds)
+        every = [overrides for overrides, _ in plan.jobs]
+        seconds, _ = timed(lambda: [compose("sweep", o, return_hydra_config=True) for o in every])
+    name = f"every one of the {len(every)} jobs composed (Hydra's basic sweeper, before the launch)"
+    steps.setdefault(name, []).append(seconds)
 
 
 def after(steps: dict[str, list[float]], folder: Path) -> None:
     """One round of what the aggregate does after the last job of the sweep in ``folder``."""
-    from experiments import callbacks, tables
+    from experiments import aggregate, tables
 
-    seconds, (episodes, scenes, _) = timed(callbacks.collect, folder)
+    seconds, (episodes, scenes, _) = timed(aggregate.collect, folder)
     steps.setdefault("collect the job folders", []).append(seconds)
     rows = episodes.drop(columns="job")
     seconds, summary = timed(tables.summary, rows)
@@ -81,7 +90,7 @@ def after(steps: dict[str, list[float]], folder: Path) -> None:
     seconds += more + timed(tables.verdict, comparison)[0]
     steps.setdefault("tables (summary, comparison, verdicts)", []).append(seconds)
     for workers in (1, 2):
-        seconds, _ = timed(callbacks.figures, folder, episodes, summary, scenes, workers)
+        seconds, _ = timed(aggregate.figures, folder, episodes, summary, scenes, workers)
         steps.setdefault(f"figures, {workers} worker(s)", []).append(seconds)
 
 
@@ -97,16 +106,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3, help="rounds of each step")
     parser.add_argument("--seeds", type=int, default=30, help="episodes per condition")
+    parser.add_argument("--sweep", nargs="*", default=SWEEP, help="the sweep's overrides")
     options = parser.parse_args()
     seconds, _ = timed(importlib.import_module, "experiments.sweep")
-    print(f"python -m experiments.sweep {' '.join(SWEEP)}, its main process")
+    print(f"python -m experiments.sweep {' '.join(options.sweep)}, its main process")
     print(f"before the launch: import experiments.sweep {seconds:.2f} s")
     steps: dict[str, list[float]] = {}
     for _ in range(options.rounds):
-        before(steps)
+        before(steps, options.sweep)
     report(steps)
     with tempfile.TemporaryDirectory() as root:
-        command = [sys.executable, "-m", "experiments.sweep", *SWEEP, f"seeds={options.seeds}"]
+        command = [sys.executable, "-m", "experiments.sweep", *options.sweep]
+        command.append(f"seeds={options.seeds}")
         env = {**os.environ, "SUR_RESULTS": root}
         subprocess.run(command, env=env, check=True, stdout=subprocess.DEVNULL)
         print(f"after the last job ({options.seeds} seeds per condition):")

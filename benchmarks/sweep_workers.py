@@ -2,14 +2,15 @@
 
 Runs ``python -m experiments.sweep obstacles=20,30 hydra.launcher.n_jobs=N`` (or the sweep
 ``--sweep``) for N = 1 and 2 in alternating rounds, each into its own temporary results root,
-and prints every wall time, the medians and their ratio. All runs must write the same
-``episodes.csv``, byte for byte, or the benchmark fails.
+and prints every wall time, the medians and their ratio. With the default ``chunk=auto`` the
+two-worker sweep splits its conditions' seeds into chunks, the one-worker sweep does not. All
+runs must write the same ``episodes.csv``, byte for byte, or the benchmark fails.
 
 The ceiling: the same jobs' episodes, composed and run in one plain process (no Hydra launcher,
 no tables or figures), alone and two copies at once, in the same alternating rounds. Two copies
 do twice the work; if the cores did not slow each other down they would take as long as one.
 ``2 x alone / together`` (medians) is the most any parallel sweep of these jobs can gain on
-this machine: the bound a zero fixed cost and perfectly balanced workers would reach. Both
+the host: the bound a zero fixed cost and perfectly balanced workers would reach. Both
 ratios are also given round by round: a round's runs follow each other, so the machine's
 drifting pace (a shared virtual machine) changes less within a pair than between rounds.
 
@@ -87,11 +88,11 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
 def jobs_only(args: list[str]) -> None:
     """In a child process: compose the sweep's jobs (as its checks do) and run their
     episodes, nothing else."""
-    from experiments import cli, job, sweep
+    from experiments import cli, job, preflight, sweep
 
     cli.register_resolvers()
-    args = sweep.chunked(args, cli.master_config("sweep", args))  # chunk=: every part's seeds
-    plan = cli.preflight("sweep", args, lambda cfg: None)
+    args = sweep.chunked(args, preflight.master_config("sweep", args))  # chunk=: every part's seeds
+    plan = preflight.plan("sweep", args, lambda cfg: None)
     for _, cfg in plan.jobs:
         job.run_episodes(cfg)
 
