@@ -21,7 +21,7 @@ $(PY):
 # cached beside its module, so that no sweep worker or test process compiles it again. The
 # project's own modules are byte-compiled too, as pip does for every package it installs but an
 # editable one: a sweep's processes then load them instead of compiling them (0.1 s each).
-PACKAGES := sandbox agents experiments conf hydra_plugins
+PACKAGES := sandbox agents experiments conf hydra_plugins integrations
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e .
 	$(PY) -m compileall -q $(PACKAGES)
