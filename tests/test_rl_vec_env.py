@@ -85,7 +85,8 @@ def test_supersuit_concat_vec_envs_keeps_the_final_steps_outcomes():
     venv = supersuit.concat_vec_envs_v1(venv, 2, num_cpus=1, base_class="stable_baselines3")
     assert venv.num_envs == 8
     controllers = [agents.make("fuzzy") for _ in range(8)]
-    obs = venv.reset()
+    # seeded below SB3's wrapper, whose seed() ConcatVecEnv lacks: unseeded layouts can leave
+    obs, _ = venv.venv.reset(seed=2)  # every robot short of its target
     starts = obs.copy()
     finals = []  # the slots' infos at the steps where their copy ended and restarted
     ends = 0
