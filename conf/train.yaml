@@ -21,6 +21,8 @@ seed: 0                          # seeds the episode streams, the policy's weigh
 n_envs: 4                        # worlds stepped together, each with `robots` slots
 n_procs: 1                       # worker processes stepping them (1 = this process)
 log_every: 50000                 # agent-steps between progress lines and curve rows
+init: null                       # a run folder to continue from (its policy, critic and
+                                 # statistics; e.g. a second phase with another reward)
 
 # Overrides of the scenario's own values; null keeps the scenario's.
 robots: 4                        # number of robots (count)

@@ -21,8 +21,10 @@ same, bit for bit. Torch runs on one thread unless ``train.torch_threads`` or
 
 from __future__ import annotations
 
+import json
 import logging
 import math
+import pickle
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -45,6 +47,13 @@ cli.register_resolvers()
 
 CURVE = ["agent_steps", "episodes", "return_mean", "success_rate"]
 """Columns of ``curve.csv``."""
+
+TRAINER, TRAINER_STATS = "trainer.pt", "trainer.npz"
+"""The learner's state beside the checkpoint, what ``init=<run folder>`` continues from: the
+whole policy (actor, critic, action noise) as a state dict of tensors, and the running
+statistics of observations and returns with their counts. Data, loaded as the checkpoint is."""
+
+STATS = ("obs_mean", "obs_var", "obs_count", "ret_mean", "ret_var", "ret_count")
 
 
 def whole(cfg: DictConfig, key: str, low: int) -> int:
@@ -79,6 +88,62 @@ def make_model(cfg: DictConfig, venv, seed: int | None, recorded: tuple[str, ...
         **{key: p[key] for key in keys},
     )
     return model, venv
+
+
+def save_trainer(folder: Path, model, venv) -> None:
+    """Write the learner's state (``TRAINER``, ``TRAINER_STATS``) into ``folder``."""
+    import torch
+
+    torch.save(model.policy.state_dict(), folder / TRAINER)
+    obs, ret = venv.obs_rms, venv.ret_rms
+    values = (obs.mean, obs.var, obs.count, ret.mean, ret.var, ret.count)
+    with open(folder / TRAINER_STATS, "wb") as f:
+        np.savez(f, **{k: np.asarray(v, np.float64) for k, v in zip(STATS, values, strict=True)})
+
+
+def load_trainer(folder: str, model, venv) -> int:
+    """Continue from the run in ``folder``: its policy and running statistics go into ``model``
+    and ``venv`` (the optimiser starts afresh); the agent-steps that run had trained.
+
+    Raises:
+        ConfigError: the folder lacks the learner's state, a file holds more than plain arrays,
+            or the policy does not fit this run's network.
+    """
+    import torch
+
+    path, where = Path(folder), f"init={folder!r}"
+    files = (TRAINER, TRAINER_STATS, checkpoint_format.META)
+    if not all((path / name).is_file() for name in files):
+        raise ConfigError(
+            f"{where} must be a run folder of python -m experiments.train holding {list(files)}"
+        )
+    try:
+        state = torch.load(path / TRAINER, map_location="cpu", weights_only=True)
+        with np.load(path / TRAINER_STATS, allow_pickle=False) as data:
+            stats = {key: np.asarray(data[key], np.float64) for key in STATS}
+    except (pickle.UnpicklingError, RuntimeError, ValueError, KeyError, OSError) as error:
+        raise ConfigError(
+            f"{where}: its learner's state refused, it must hold plain tensors and float arrays "
+            f"({type(error).__name__})"
+        ) from None
+    ours = model.policy.state_dict()
+    if not isinstance(state, dict) or {k: tuple(v.shape) for k, v in state.items()} != {
+        k: tuple(v.shape) for k, v in ours.items()
+    }:
+        raise ConfigError(
+            f"{where}: its policy is not this run's network ({venv.observation_space.shape[0]} "
+            f"observations, hidden {list(model.policy.net_arch)}); train.net_arch and the "
+            "sensors must be those of the run continued"
+        )
+    model.policy.load_state_dict(state)
+    size = venv.obs_rms.mean.shape
+    if stats["obs_mean"].shape != size or stats["obs_var"].shape != size:
+        raise ConfigError(f"{where}: its statistics are not for {size[0]} observations")
+    venv.obs_rms.mean, venv.obs_rms.var = stats["obs_mean"], stats["obs_var"]
+    venv.ret_rms.mean, venv.ret_rms.var = stats["ret_mean"], stats["ret_var"]
+    venv.obs_rms.count, venv.ret_rms.count = float(stats["obs_count"]), float(stats["ret_count"])
+    meta = json.loads((path / checkpoint_format.META).read_text())
+    return int(meta.get("steps", 0)) + int(meta.get("init", {}).get("steps", 0))
 
 
 def _progress_callback(
@@ -181,6 +246,14 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         (fields,) = venv.get_attr("observation_fields", [0])
         robots = venv.num_envs // n_envs
         model, venv = make_model(cfg, venv, seed)
+        init = {}
+        if cfg.init is not None:
+            if Path(str(cfg.init)).resolve() == folder.resolve():
+                raise ConfigError(
+                    f"init={cfg.init!r} is this run's own folder (a latest link points at the "
+                    "run starting); give the folder of the run to continue"
+                )
+            init = {"run": str(cfg.init), "steps": load_trainer(str(cfg.init), model, venv)}
         meta = {
             "obs_size": int(venv.observation_space.shape[0]),
             "observation_fields": [field.name for field in fields],
@@ -191,6 +264,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
             "robots": robots,
             "seed": seed,
             "trainer": "stable-baselines3 PPO (experiments.train)",
+            **({"init": init} if init else {}),
         }
 
         def save() -> None:  # at every curve row, so that a run cut short leaves a checkpoint
@@ -198,6 +272,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
             rms = venv.obs_rms
             info = {**meta, "steps": int(model.num_timesteps)}
             checkpoint_format.save(folder, spec, weights, rms.mean, rms.var, info)
+            save_trainer(folder, model, venv)
             job.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
 
         log.info(

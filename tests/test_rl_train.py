@@ -132,6 +132,60 @@ def test_a_missing_checkpoint_is_a_one_line_error(args, message, tmp_path):
     assert done.stderr.strip().count("\n") == 0 and message in done.stderr
 
 
+def test_a_run_continues_from_the_learners_state_of_another(checkpoint, tmp_path):
+    from omegaconf import OmegaConf
+
+    import sandbox
+    from experiments.train import load_trainer, make_model
+
+    cfg = OmegaConf.load(checkpoint / "config.yaml")
+    fresh, venv = make_model(cfg, sandbox.vec_env(1, scenario="multi", robots=4), seed=9)
+    assert load_trainer(str(checkpoint), fresh, venv) == 20480  # the agent-steps it had trained
+    import torch
+
+    saved = torch.load(checkpoint / "trainer.pt", weights_only=True)
+    assert "log_std" in saved and any("value_net" in key for key in saved)  # critic, noise too
+    ours = fresh.policy.state_dict()
+    assert all(torch.equal(ours[k], saved[k]) for k in saved)
+    with np.load(checkpoint / "trainer.npz") as stats:
+        np.testing.assert_array_equal(venv.obs_rms.mean, stats["obs_mean"])
+        assert venv.ret_rms.count == stats["ret_count"] > 20000
+    done = entry("experiments.train", [*SMOKE[1:], "steps=4096", f"init={checkpoint}"], tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    meta = json.loads((tmp_path / "train" / "latest" / "checkpoint.json").read_text())
+    assert meta["init"] == {"run": str(checkpoint), "steps": 20480} and meta["steps"] == 4096
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["init=/no/such/run"], "must be a run folder of python -m experiments.train"),
+        (["init={run}", "sensor=[sonar,compass]"], "its policy is not this run's network"),
+    ],
+)
+def test_a_run_that_cannot_continue_is_a_one_line_error(checkpoint, args, message, tmp_path):
+    args = [*SMOKE, *(arg.format(run=checkpoint) for arg in args)]
+    done = entry("experiments.train", args, tmp_path)
+    assert done.returncode == 2 and done.stderr.strip().count("\n") == 0
+    assert message in done.stderr, done.stderr
+
+
+def test_a_learners_state_carrying_a_pickle_payload_is_refused(checkpoint, tmp_path):
+    import shutil
+
+    import torch
+
+    from tests.test_checkpoint import RunsCode
+
+    run, marker = tmp_path / "run", tmp_path / "ran"
+    shutil.copytree(checkpoint, run)
+    state = torch.load(run / "trainer.pt", weights_only=True)
+    torch.save({**state, "log_std": RunsCode(marker)}, run / "trainer.pt")
+    done = entry("experiments.train", [*SMOKE, f"init={run}"], tmp_path)
+    assert done.returncode == 2 and "learner's state refused" in done.stderr
+    assert "Traceback" not in done.stderr and not marker.exists()
+
+
 def test_bad_training_input_is_a_one_line_error(tmp_path):
     done = entry("experiments.train", ["steps=-5"], tmp_path)
     assert (
