@@ -11,7 +11,8 @@ newest), holds the checkpoint ``agent=learned checkpoint=<folder>`` loads, in th
 format of ``agents.checkpoint``: ``policy.pt`` (the actor's weights), ``normalization.npz``
 (the observation statistics) and ``checkpoint.json`` (the network, observation size, fields and
 scales), all three rewritten at every progress line, so that a run cut short leaves a usable
-checkpoint. Beside them: the resolved ``config.yaml``, the learning curve (``curve.csv``,
+checkpoint, and the learner's state ``init=<run folder>`` continues from (``trainer.pt``,
+``trainer.npz``). Beside them: the resolved ``config.yaml``, the learning curve (``curve.csv``,
 ``curve.png``: mean return and success rate of the robot-episodes that ended in each stretch of
 ``log_every`` agent-steps) and ``train.log`` with the progress lines (agent-steps, steps/s,
 ETA). With the same config and seed on one machine, the curve and the policy's weights are the
