@@ -44,7 +44,7 @@ test: $(DEV_STAMP)
 	$(PY) -m ruff check .
 	$(PY) -m ruff format --check .
 	$(PY) -m mkdocs build --strict --quiet
-	$(PY) -m pytest -q -n 2 $(ARGS)
+	$(PY) -m pytest -q -n 2 --dist worksteal $(ARGS)
 
 lint: $(DEV_STAMP)
 	$(PY) -m ruff check --fix .

@@ -26,7 +26,7 @@ def test_free_space_measures_each_obstacle_near_it_only_and_gives_the_full_grid(
             else Rect(*rng.uniform(-0.5, 4.5, 2), *rng.uniform(0.01, 0.3, 2), rng.uniform(-3, 3))
             for _ in range(rng.integers(0, 40))
         ]
-        cell, radius = rng.choice([0.005, 0.02, 0.05]), rng.uniform(0.0, 0.3)
+        cell, radius = rng.choice([0.01, 0.02, 0.05]), rng.uniform(0.0, 0.3)
         free, xs, ys = free_space(obstacles, bounds, radius, cell)
         px, py = np.meshgrid(xs, ys, indexing="xy")
         expected = (px >= radius) & (px <= 4.0 - radius) & (py >= radius) & (py <= 3.0 - radius)

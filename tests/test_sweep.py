@@ -193,29 +193,44 @@ def test_a_killed_worker_stops_the_sweep_with_one_line_and_the_resume_command(tm
     assert "resume with: python -m experiments.sweep" in line
 
 
+LAUNCHERS = {
+    "forked1": ["hydra.launcher.n_jobs=1"],  # the default launcher, in the main process
+    "forked2": ["hydra.launcher.n_jobs=2"],
+    "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
+    "submitit": ["hydra/launcher=submitit_local"],
+    "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
+    "chunks_forked2": ["chunk=1", "hydra.launcher.n_jobs=2"],
+}
+"""Launchers (and chunkings) whose sweep must write the basic launcher's bytes."""
+
+
+def launched(folder: Path, name: str, launcher: list[str]) -> tuple[bytes, dict[str, bytes]]:
+    """A small two-condition sweep on ``launcher`` in ``folder/name``: its episodes.csv and
+    figures, as bytes."""
+    args = ["seeds=2", "env.max_time_s=20", "obstacles=20,30", *launcher]
+    done = sweep(folder, *args, f"hydra.sweep.dir={name}")
+    assert done.returncode == 0, done.stderr
+    drawn = sorted((folder / name / "figures").iterdir())
+    return (folder / name / "episodes.csv").read_bytes(), {p.name: p.read_bytes() for p in drawn}
+
+
+@pytest.fixture(scope="module")
+def basic_sweep(tmp_path_factory) -> tuple[bytes, dict[str, bytes]]:
+    """The reference: the sweep on Hydra's basic launcher, one job after the other."""
+    rows, figures = launched(tmp_path_factory.mktemp("basic"), "basic", ["hydra/launcher=basic"])
+    assert rows.count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
+    assert len(figures) == 10  # 5 figures, PNG and PDF
+    return rows, figures
+
+
 @pytest.mark.slow
-def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(tmp_path):
-    launchers = {
-        "basic": ["hydra/launcher=basic"],
-        "forked1": ["hydra.launcher.n_jobs=1"],  # the default launcher, in the main process
-        "forked2": ["hydra.launcher.n_jobs=2"],
-        "joblib2": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
-        "submitit": ["hydra/launcher=submitit_local"],
-        "chunks_basic": ["chunk=1", "hydra/launcher=basic"],  # one seed per job
-        "chunks_forked2": ["chunk=1", "hydra.launcher.n_jobs=2"],
-    }
-    outputs, figures = {}, {}
-    for name, launcher in launchers.items():
-        args = ["seeds=2", "env.max_time_s=20", "obstacles=20,30", *launcher]
-        done = sweep(tmp_path, *args, f"hydra.sweep.dir={name}")
-        assert done.returncode == 0, done.stderr
-        outputs[name] = (tmp_path / name / "episodes.csv").read_bytes()
-        drawn = sorted((tmp_path / name / "figures").iterdir())
-        figures[name] = {path.name: path.read_bytes() for path in drawn}
-    assert len(set(outputs.values())) == 1
-    assert len(figures["basic"]) == 10  # 5 figures, PNG and PDF
-    assert all(drawn == figures["basic"] for drawn in figures.values())  # forked2: by workers
-    assert outputs["basic"].count(b"\n") == 1 + 2 * 2 * 2  # header, 2 agents x 2 counts x 2 seeds
+@pytest.mark.parametrize("name", LAUNCHERS)
+def test_episodes_csv_is_byte_identical_whatever_the_launcher_and_workers(
+    name, basic_sweep, tmp_path
+):
+    rows, figures = launched(tmp_path, name, LAUNCHERS[name])
+    assert rows == basic_sweep[0]
+    assert figures == basic_sweep[1]  # forked2: drawn by workers
 
 
 @pytest.mark.parametrize(("seeds", "chunk"), [(30, 10), (30, 7), (5, 1), (3, 5)])
