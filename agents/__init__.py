@@ -32,7 +32,8 @@ def config(name: str, **params: Any) -> dict[str, Any]:
         ConfigError: when ``conf/agent/<name>.yaml`` does not exist or cannot be loaded
             without Hydra.
     """
-    cfg = load_yaml("agent", name)
+    plain = {k: v for k, v in params.items() if v is None or type(v) in (str, int, float, bool)}
+    cfg = load_yaml("agent", name, plain)  # so that checkpoint= fills learned's ${checkpoint}
     for key, value in params.items():
         if isinstance(value, dict) and isinstance(cfg.get(key), dict):
             cfg[key] = {**cfg[key], **value}

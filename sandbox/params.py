@@ -149,9 +149,11 @@ def config_names(group: str) -> list[str]:
     return sorted(p.name[: -len(".yaml")] for p in files if p.name.endswith(".yaml"))
 
 
-def load_yaml(group: str, name: str) -> dict[str, Any]:
+def load_yaml(group: str, name: str, values: Mapping[str, Any] | None = None) -> dict[str, Any]:
     """Return ``conf/<group>/<name>.yaml`` as a dict, composed as ``hydra.compose`` composes it
-    (``tests/test_config.py`` holds the two equal for every file of ``conf/`` this can load).
+    (``tests/test_config.py`` holds the two equal for every file of ``conf/`` this can load),
+    with ``values`` (plain values of its keys) in place before its interpolations are resolved:
+    a key that names a job's top-level key (``checkpoint: ${checkpoint}``) takes the one given.
 
     This is the sandbox's loader for use without Hydra (``parallel_env(scenario="front")``,
     ``agents.make("fuzzy")``); under Hydra the composed values arrive whole and no file is read
@@ -163,8 +165,11 @@ def load_yaml(group: str, name: str) -> dict[str, Any]:
     key of the whole job) raises a one-line ``ConfigError`` saying so.
     """
     where = f"conf/{group}/{name}.yaml"
+    node = _compose(group, name)
+    for key, value in (values or {}).items():
+        node[key] = value
     try:
-        return OmegaConf.to_container(_compose(group, name), resolve=True)
+        return OmegaConf.to_container(node, resolve=True)
     except OmegaConfBaseException as error:
         reason = str(error).splitlines()[0]
         raise ConfigError(f"{where} needs Hydra to compose it ({reason})") from None

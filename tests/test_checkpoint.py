@@ -135,6 +135,16 @@ def test_every_shipped_checkpoint_loads_as_data_with_its_curve_and_config(folder
     assert not [p.name for p in folder.iterdir() if p.suffix in (".pkl", ".zip", ".pickle")]
 
 
+def test_agents_make_builds_a_learned_controller_from_its_checkpoint():
+    import agents
+
+    controller = agents.make("learned", checkpoint=str(ROOT / "checkpoints" / "ppo_solo"))
+    controller.reset(seed=0)
+    action = controller.act(np.zeros(9, dtype=np.float32))
+    assert isinstance(controller, LearnedController) and action.shape == (2,)
+    assert np.all(np.abs(action) <= 1.0)
+
+
 THREADS = "from agents.learned import LearnedController; import torch; import sys; "
 
 
