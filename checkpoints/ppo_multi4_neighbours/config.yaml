@@ -6,14 +6,14 @@ env:
   forcing: batched
   max_time_s: null
   arrival_tolerance_m: 0.05
-  terminate_on_collision: true
+  terminate_on_collision: false
   normalize_obs: true
   reward:
     progress_per_m: 10.0
-    contact: -10
+    contact: -25
     arrival: 10.0
     time_per_s: -0.1
-    in_contact_per_s: 0.0
+    in_contact_per_s: -5
     clearance_per_s: 0.0
     clearance_margin_m: 0.1
 robot:
@@ -86,7 +86,7 @@ scenario:
     heading_deg: 0.0
 train:
   algorithm: ppo
-  learning_rate: 0.0003
+  learning_rate: 0.0001
   n_steps: 512
   batch_size: 512
   n_epochs: 5
@@ -103,13 +103,14 @@ train:
     norm_obs: true
     norm_reward: true
     clip_obs: 10.0
-  torch_threads: 1
+  torch_threads: null
 name: train
-steps: 10000000
+steps: 6291456
 seed: 0
-n_envs: 4
+n_envs: 8
 n_procs: 1
-log_every: 131072
+log_every: 262144
+init: checkpoints/ppo_multi4_neighbours/stage1
 robots: 4
 obstacles: null
 obstacle_speed: null
