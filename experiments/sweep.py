@@ -48,7 +48,7 @@ MAIN_PID = "SUR_SWEEP_MAIN"
 WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
 
-JOBS_PER_WORKER = 4
+JOBS_PER_WORKER = 2
 """Jobs per worker that ``chunk=auto`` makes at least: a worker that ends one finds another
 waiting until near the end, so that none idles long while the last jobs run."""
 

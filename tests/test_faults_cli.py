@@ -233,8 +233,8 @@ def default_sigint() -> None:
     ("launcher", "jobs"),
     [
         ([*TINY, "hydra/launcher=basic"], 4),
-        # forked workers, long jobs; each condition in 2 chunks (chunk=auto)
-        (["seeds=4", "env.max_time_s=60", "hydra.launcher.n_jobs=2"], 8),
+        # forked workers, long jobs; 4 conditions, enough for 2 workers (chunk=auto)
+        (["seeds=4", "env.max_time_s=60", "hydra.launcher.n_jobs=2"], 4),
     ],
     ids=["basic", "forked"],
 )
