@@ -254,7 +254,11 @@ def chunked(*argv: str) -> list[str]:
     [
         (["agent=fuzzy", "obstacles=30"], ["chunk=8", "part=0,1,2,3"]),  # 1 job -> 4
         (["obstacles=20,30"], []),  # 4 conditions: enough jobs already
-        (["obstacles=30", "seeds=3"], ["chunk=2", "part=0,1"]),  # no job of no seed
+        (["obstacles=10,20,30,40"], []),  # 8 conditions
+        (
+            ["agent=fuzzy", "obstacles=30", "seeds=5"],
+            ["chunk=2", "part=0,1,2"],
+        ),  # no job of no seed
         (["obstacles=30", "seeds=10,20"], []),  # a swept seeds=: one job per condition
         (["obstacles=30", "chunk=null"], []),
         (["obstacles=30", "chunk=auto"], ["chunk=15", "part=0,1"]),
