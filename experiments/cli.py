@@ -10,6 +10,7 @@ gives the config tree the results folder's resolvers every entry point needs.
 from __future__ import annotations
 
 import contextlib
+import gc
 import os
 import re
 import shlex
@@ -115,6 +116,10 @@ def main(entry: Callable[[], int | None]) -> None:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         status = INTERRUPTED
+    # At exit the interpreter collects garbage once more, walking every object the imports
+    # made (pandas, scipy, matplotlib, numba: a third of a second). Frozen, they are skipped;
+    # exit handlers and logging's flush still run, and every result file is closed by now.
+    gc.freeze()
     sys.exit(status or 0)
 
 
