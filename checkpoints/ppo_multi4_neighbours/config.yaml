@@ -10,7 +10,7 @@ env:
   normalize_obs: true
   reward:
     progress_per_m: 10.0
-    contact: -25
+    contact: -50
     arrival: 10.0
     time_per_s: -0.1
     in_contact_per_s: -5
@@ -86,7 +86,7 @@ scenario:
     heading_deg: 0.0
 train:
   algorithm: ppo
-  learning_rate: 0.0001
+  learning_rate: 5.0e-05
   n_steps: 512
   batch_size: 512
   n_epochs: 5
@@ -110,7 +110,7 @@ seed: 0
 n_envs: 8
 n_procs: 1
 log_every: 262144
-init: checkpoints/ppo_multi4_neighbours/stage1
+init: checkpoints/ppo_multi4_neighbours/stage2
 robots: 4
 obstacles: null
 obstacle_speed: null
