@@ -117,7 +117,7 @@ def main(entry: Callable[[], int | None]) -> None:
         print("interrupted", file=sys.stderr)
         status = INTERRUPTED
     # At exit the interpreter collects garbage once more, walking every object the imports
-    # made (pandas, scipy, matplotlib, numba: a third of a second). Frozen, they are skipped;
+    # made (pandas, scipy, matplotlib, numba: half a second). Frozen, they are skipped;
     # exit handlers and logging's flush still run, and every result file is closed by now.
     gc.freeze()
     sys.exit(status or 0)
