@@ -6,9 +6,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
+import pytest
 from pettingzoo.test import parallel_api_test
 
+import agents
 import sandbox
+from experiments.episode import run_episode
 from sandbox import contract
 
 TRACKED = ["sonar", "neighbours"]
@@ -74,6 +78,21 @@ def test_indices_0_to_8_are_as_without_the_tracker_and_stay_in_the_space():
         live = {x: ACTIONS[k] for k, x in enumerate(plain.possible_agents) if x in plain.agents}
         a, *_ = tracked.step(live)
         b, *_ = plain.step(live)
+
+
+@pytest.mark.parametrize("name", ["fuzzy", "basic", "apf", "orca"])
+def test_a_planner_drives_the_same_with_the_tracker(name):
+    """The planners read indices 0-8 only (ORCA its privileged scene too), so a sweep that
+    gives every agent the tracker, to pair them with a policy that needs it, leaves their
+    rows as they are without it."""
+    if name == "orca":
+        pytest.importorskip("pyrvo")
+    rows = []
+    for sensors in (["sonar"], TRACKED):
+        env = sandbox.parallel_env(scenario="multi", robots=4, sensors=sensors)
+        episode = run_episode(env, [agents.make(name) for _ in range(4)], seed=3)
+        rows.append(pd.DataFrame(episode.rows))
+    pd.testing.assert_frame_equal(rows[0], rows[1])
 
 
 def test_pettingzoo_parallel_api_with_the_tracker():
