@@ -1,6 +1,7 @@
 # The leaderboard (`python -m experiments.leaderboard`): every controller on every named task,
-# two sweeps per task (the planners, the learned policy with its sensors), then one table. Each task is a list of the sweep's overrides; `checkpoint` is the learned policy that
-# plays it, `sensors` what that policy was trained with (null: the default sonar alone).
+# two sweeps per task (the planners, the learned policy with its sensors), then one table.
+# Each task is a list of the sweep's overrides; `checkpoint` is the learned policy that plays
+# it, `sensors` what that policy was trained with (null: the default sonar alone).
 seeds: 30                        # episodes per task and controller (count)
 agents: [fuzzy, basic, apf, orca, random]  # the controllers besides the learned one
 hand_written: [fuzzy, basic, apf, orca (privileged)]  # their labels in the tables; the best
