@@ -16,7 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from experiments import formats, stats, tables
+from experiments import cli, formats, stats, tables
+from sandbox.params import ConfigError
 
 
 def rate_differences(
@@ -48,17 +49,41 @@ def rate_differences(
     return pd.DataFrame(rows)
 
 
+def read_episodes(sweep: Path, reference: str, rate: str) -> pd.DataFrame:
+    """The sweep folder's ``episodes.csv``, or a one-line error when the folder has none, when
+    ``reference`` is not one of its agents or the only one, or when ``rate`` is not one of its
+    true/false columns."""
+    path = sweep / "episodes.csv"
+    if not path.is_file():
+        raise ConfigError(
+            f"{str(sweep)!r} holds no episodes.csv; give a sweep folder, e.g. results/latest"
+        )
+    episodes = pd.read_csv(path)
+    agents = sorted(episodes["agent"].unique())
+    if reference not in agents:
+        raise ConfigError(f"--reference={reference!r} is not an agent of {sweep}: {agents}")
+    if len(agents) < 2:
+        raise ConfigError(f"{sweep} holds no agent but the reference {reference!r}")
+    rates = [column for column in episodes if pd.api.types.is_bool_dtype(episodes[column])]
+    if rate not in rates:
+        raise ConfigError(
+            f"--rate={rate!r} is not a true/false column of episodes.csv; choose one of {rates}"
+        )
+    return episodes
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep", type=Path, help="a sweep folder holding episodes.csv")
     parser.add_argument("--reference", default="fuzzy", help="agent label to compare against")
-    parser.add_argument("--rate", default="success", help="a 0/1 column of episodes.csv")
+    parser.add_argument("--rate", default="success", help="a true/false column of episodes.csv")
     args = parser.parse_args()
-    table = rate_differences(pd.read_csv(args.sweep / "episodes.csv"), args.reference, args.rate)
+    episodes = read_episodes(args.sweep, args.reference, args.rate)
+    table = rate_differences(episodes, args.reference, args.rate)
     text = formats.to_markdown(table)
     (args.sweep / "rate_difference.md").write_text(text)
     print(text)
 
 
 if __name__ == "__main__":
-    main()
+    cli.main(main)
