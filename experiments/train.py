@@ -22,6 +22,7 @@ same, bit for bit. Torch runs on one thread unless ``train.torch_threads`` or
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import math
@@ -40,6 +41,7 @@ from omegaconf import DictConfig, OmegaConf
 from agents import checkpoint as checkpoint_format
 from agents.torch_threads import set_torch_threads
 from experiments import cli, interrupts, job
+from experiments.ppo_settings import ppo_settings
 from sandbox.params import ConfigError
 
 log = logging.getLogger(__name__)
@@ -72,21 +74,17 @@ def make_model(cfg: DictConfig, venv, seed: int | None, recorded: tuple[str, ...
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
+    settings = ppo_settings(cfg.train)
     venv = VecMonitor(venv, info_keywords=recorded)
-    venv = VecNormalize(venv, gamma=float(cfg.train.gamma), **cfg.train.normalize)
-    p = cfg.train
-    if p.algorithm != "ppo":
-        raise ConfigError(f"train.algorithm={p.algorithm!r} is unknown; choose one of ['ppo']")
-    keys = ["learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda"]
-    keys += ["clip_range", "ent_coef", "vf_coef", "max_grad_norm"]
+    venv = VecNormalize(venv, gamma=settings.gamma, **dataclasses.asdict(settings.normalize))
     model = PPO(
         "MlpPolicy",
         venv,
         seed=seed,
         device="cpu",
-        policy_kwargs={"net_arch": list(p.net_arch)},
+        policy_kwargs={"net_arch": list(settings.net_arch)},
         verbose=0,
-        **{key: p[key] for key in keys},
+        **settings.learner_kwargs(),
     )
     return model, venv
 
@@ -226,6 +224,7 @@ def plot_curve(curve: pd.DataFrame, path: Path, title: str) -> None:
 def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
     """Train as ``cfg`` says and write the run's files into ``folder``; the learning curve."""
     steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
+    ppo_settings(cfg.train)  # before any world is built
     n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
     try:
         import stable_baselines3  # noqa: F401

@@ -186,9 +186,14 @@ def test_a_learners_state_carrying_a_pickle_payload_is_refused(checkpoint, tmp_p
     assert "Traceback" not in done.stderr and not marker.exists()
 
 
-def test_bad_training_input_is_a_one_line_error(tmp_path):
-    done = entry("experiments.train", ["steps=-5"], tmp_path)
-    assert (
-        done.returncode == 2
-        and done.stderr.strip() == "error: steps=-5 must be a whole number >= 1"
-    )
+@pytest.mark.parametrize(
+    ("arg", "message"),
+    [
+        ("steps=-5", "steps=-5 must be a whole number >= 1"),
+        ("train.learning_rate=nan", "train.learning_rate=nan must be a finite number in (0, 1]"),
+    ],
+)
+def test_bad_training_input_is_a_one_line_error(arg, message, tmp_path):
+    done = entry("experiments.train", [arg], tmp_path)
+    assert done.returncode == 2 and done.stderr.strip() == f"error: {message}"
+    assert not list(tmp_path.glob("train/*/policy.pt"))
