@@ -70,7 +70,7 @@ def sweeps(name: str, task, spec, seeds: int, out: Path) -> dict[str, tuple[Path
 def run_sweep(folder: Path, overrides: Sequence[str]) -> None:
     """Run one sweep into ``folder``; a failed sweep exits with its own status."""
     command = [sys.executable, "-m", "experiments.sweep", *overrides]
-    print("$", " ".join(command[1:]), flush=True)
+    print("$", cli.command("experiments.sweep", overrides), flush=True)
     done = subprocess.run([*command, f"hydra.sweep.dir={folder}"], check=False)
     if done.returncode:
         raise SystemExit(done.returncode)
