@@ -158,7 +158,7 @@ def seeds_of(cfg: DictConfig) -> range:
     if part >= count:
         raise ConfigError(
             f"part={part} is past the last of the {count} chunks of seeds={seeds} by "
-            f"chunk={cfg.get('chunk')} (a swept seeds= needs chunk=null)"
+            f"chunk={cfg.get('chunk')} (seeds= cannot be swept; seed_offset= can)"
         )
     start = offset + part * chunk
     return range(start, min(start + chunk, offset + seeds))

@@ -81,6 +81,12 @@ def test_sweep_folder_is_unique_to_the_process_and_under_the_results_root(tmp_pa
     [
         ("experiments.sweep", ["agent=xyz"], ["agent='xyz' is unknown"]),
         ("experiments.sweep", ["target=[9,9]"], ["target=[9, 9]", "outside the tank"]),
+        ("experiments.sweep", ["obstacles=5", "seeds=2,3"], ["both run seed 0 of one condition"]),
+        (
+            "experiments.sweep",
+            ["agent=fuzzy", "seeds=2", "seed_offset=0,1", "chunk=null"],
+            ["'agent=fuzzy seeds=2 seed_offset=0 chunk=null'", "both run seed 1"],
+        ),
         ("experiments.run", ["obstacles=-3"], ["obstacles=-3", "whole number"]),
         ("experiments.run", ["scenario=nope"], ["scenario='nope' is unknown"]),
     ],

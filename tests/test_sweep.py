@@ -243,6 +243,17 @@ def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
         job.seeds_of(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
 
 
+def test_a_swept_seed_offset_adds_seeds_to_the_same_condition(tmp_path):
+    tiny = [arg for arg in TINY if not arg.startswith("seeds=")]
+    (tmp_path / "parts").mkdir(), (tmp_path / "whole").mkdir()
+    parts = sweep(tmp_path / "parts", *tiny, "agent=fuzzy", "seeds=1", "seed_offset=0,1")
+    whole = sweep(tmp_path / "whole", *tiny, "agent=fuzzy", "seeds=2")
+    assert parts.returncode == whole.returncode == 0, parts.stderr + whole.stderr
+    rows = [next((tmp_path / run / "results" / "sweep").glob("*/episodes.csv")).read_bytes()
+            for run in ("parts", "whole")]  # fmt: skip
+    assert rows[0] == rows[1]
+
+
 def chunked(*argv: str) -> list[str]:
     """What the sweep adds to ``argv`` for its chunks of seeds."""
     master = preflight.master_config("sweep", list(argv))
