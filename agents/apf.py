@@ -13,9 +13,17 @@ from typing import Any
 
 import numpy as np
 
-from agents.guidance import GuidanceController
+from agents.guidance import CRUISE, GuidanceController
 from sandbox import contract
-from sandbox.params import sonar_from
+from sandbox.params import Rule, checked, sonar_from
+
+RULES = {
+    "attraction": Rule(ge=0, le=1e6),
+    "repulsion": Rule(ge=0, le=1e6),
+    "influence_m": Rule(gt=0, le=100, unit="m"),
+    "cruise_speed": CRUISE,
+}
+"""What each of the field's parameters may be."""
 
 
 class PotentialFieldController(GuidanceController):
@@ -50,8 +58,14 @@ class PotentialFieldController(GuidanceController):
         super().__init__(pilot, robot, sonar, ignore_beyond_target)
         mounts = np.radians(sonar_from(sonar).mount_deg)
         self.beam_dirs = np.stack([np.cos(mounts), np.sin(mounts)], axis=1)
-        self.attraction, self.repulsion = attraction, repulsion
-        self.influence, self.cruise_speed = influence_m, cruise_speed
+        self.attraction, self.repulsion, self.influence, self.cruise_speed = checked(
+            RULES,
+            "agent",
+            attraction=attraction,
+            repulsion=repulsion,
+            influence_m=influence_m,
+            cruise_speed=cruise_speed,
+        )
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Fly along the sum of the pull to the target and the pushes from the echoes."""

@@ -27,11 +27,18 @@ from typing import Any
 
 import numpy as np
 
-from agents.guidance import GuidanceController, safety_distances_m
+from agents.guidance import CRUISE, GuidanceController, safety_distances_m
 from sandbox import contract
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule, checked
 
 AVOID_REFERENCES = ("heading", "target")
+
+RULES = {
+    "avoid_turn_deg": Rule(ge=0, le=180, unit="deg"),
+    "avoid_speed": Rule(gt=0, le=1, unit="of top speed"),
+    "cruise_speed": CRUISE,
+}
+"""What each of the switcher's own parameters may be."""
 
 
 class BasicController(GuidanceController):
@@ -78,9 +85,15 @@ class BasicController(GuidanceController):
         self.front_m, self.side_m = safety_distances_m(
             turning_radius_m, side_turn_deg, self.hull_radius_m, lag_m
         )
+        avoid_turn_deg, self.avoid_speed, self.cruise_speed = checked(
+            RULES,
+            "agent",
+            avoid_turn_deg=avoid_turn_deg,
+            avoid_speed=avoid_speed,
+            cruise_speed=cruise_speed,
+        )
         self.avoid_turn = math.radians(avoid_turn_deg)
         self.avoid_reference = avoid_reference
-        self.avoid_speed, self.cruise_speed = avoid_speed, cruise_speed
 
     def avoiding(self, readings: np.ndarray) -> bool:
         """True when any beam (L1, L2, R1, R2 in m) reads inside its safety distance."""

@@ -10,8 +10,18 @@ import numpy as np
 from agents.base import Controller
 from agents.pilot import Pilot
 from sandbox import contract
-from sandbox.params import robot_from, sonar_from
+from sandbox.params import Rule, checked, robot_from, sonar_from
 from sandbox.sonar import require_four_beams
+
+CRUISE = Rule(gt=0, le=1, unit="of top speed")
+"""A controller's cruise speed: a fraction of the robot's top speed."""
+
+SAFETY = {
+    "turning_radius_m": Rule(gt=0, le=10, unit="m"),
+    "side_turn_deg": Rule(ge=0, le=180, unit="deg"),
+    "lag_m": Rule(ge=0, le=1, unit="m"),
+}
+"""What the parameters of the safety distances (Eq. 13-14) may be."""
 
 
 def safety_distances_m(
@@ -24,6 +34,9 @@ def safety_distances_m(
     measured from the hull, so each keeps one hull radius of margin. With R = 0.158 m, a 60 deg
     turn, the 0.155 m hull and a 1.5 cm lag they are 0.328 m and 0.249 m.
     """
+    turning_radius_m, side_turn_deg, lag_m = checked(
+        SAFETY, "agent", turning_radius_m=turning_radius_m, side_turn_deg=side_turn_deg, lag_m=lag_m
+    )
     front = turning_radius_m + hull_radius_m + lag_m
     side = turning_radius_m * (1 - math.cos(math.radians(side_turn_deg))) + hull_radius_m + lag_m
     return front, side
@@ -67,7 +80,8 @@ class GuidanceController(Controller):
         sonar_params = sonar_from(sonar)
         require_four_beams(sonar_params, type(self).__name__)
         self.max_range = sonar_params.max_range_m
-        self.ignore_beyond_target = ignore_beyond_target
+        key = "agent.ignore_beyond_target"
+        self.ignore_beyond_target = Rule(bool).check(ignore_beyond_target, key)
 
     def sonar(self, obs: np.ndarray) -> list[float]:
         """The four readings the controller acts on (m), L1, L2, R1, R2."""

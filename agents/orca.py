@@ -24,8 +24,19 @@ from typing import Any
 
 import numpy as np
 
-from agents.guidance import GuidanceController
-from sandbox.params import ConfigError, sonar_from
+from agents.guidance import CRUISE, GuidanceController
+from sandbox.params import ConfigError, Rule, checked, sonar_from
+
+RULES = {
+    "time_horizon_s": Rule(gt=0, le=1000, unit="s"),
+    "obstacle_time_horizon_s": Rule(gt=0, le=1000, unit="s"),
+    "neighbor_distance_m": Rule(gt=0, le=1000, unit="m"),
+    "max_neighbors": Rule(int, ge=0, le=10_000),
+    "margin_m": Rule(ge=0, le=10, unit="m"),
+    "echo_size_m": Rule(gt=0, le=10, unit="m"),
+    "cruise_speed": CRUISE,
+}
+"""What each of the ORCA parameters may be."""
 
 
 class OrcaController(GuidanceController):
@@ -71,9 +82,25 @@ class OrcaController(GuidanceController):
         except ImportError:
             raise ConfigError("agent=orca needs the orca extra: pip install -e '.[orca]'") from None
         self.mount_rad = np.radians(sonar_from(sonar).mount_deg)
-        self.horizon_s, self.obstacle_horizon_s = time_horizon_s, obstacle_time_horizon_s
-        self.neighbor_m, self.max_neighbors = neighbor_distance_m, int(max_neighbors)
-        self.margin_m, self.echo_m, self.cruise_speed = margin_m, echo_size_m, cruise_speed
+        (
+            self.horizon_s,
+            self.obstacle_horizon_s,
+            self.neighbor_m,
+            self.max_neighbors,
+            self.margin_m,
+            self.echo_m,
+            self.cruise_speed,
+        ) = checked(
+            RULES,
+            "agent",
+            time_horizon_s=time_horizon_s,
+            obstacle_time_horizon_s=obstacle_time_horizon_s,
+            neighbor_distance_m=neighbor_distance_m,
+            max_neighbors=max_neighbors,
+            margin_m=margin_m,
+            echo_size_m=echo_size_m,
+            cruise_speed=cruise_speed,
+        )
         self.env, self.index = None, None
 
     def attach(self, env, index: int) -> None:

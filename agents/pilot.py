@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from sandbox import contract
-from sandbox.params import RobotParams
+from sandbox.params import RobotParams, Rule, checked
 
 
 class Constants(NamedTuple):
@@ -62,8 +62,18 @@ def _fly_many(theta, speed_fraction, obs, k, out):
     return out
 
 
+GAINS = {
+    "heading_gain_per_s": Rule(gt=0, le=1000, unit="rad/s per rad"),
+    "yaw_time_constant_s": Rule(gt=0, le=100, unit="s"),
+    "surge_time_constant_s": Rule(gt=0, le=100, unit="s"),
+    "slow_radius_m": Rule(ge=0, le=100, unit="m"),
+    "min_speed_fraction": Rule(ge=0, le=1, unit="of top speed"),
+}
+"""What each of the pilot's gains (``conf/pilot/default.yaml``) may be."""
+
+
 class Pilot:
-    """Heading-rate and speed loops with the jets' limits."""
+    """Heading-rate and speed loops with the jets' limits; every gain checked (``GAINS``)."""
 
     def __init__(
         self,
@@ -74,6 +84,21 @@ class Pilot:
         slow_radius_m: float,
         min_speed_fraction: float,
     ):
+        (
+            heading_gain_per_s,
+            yaw_time_constant_s,
+            surge_time_constant_s,
+            slow_radius_m,
+            min_speed_fraction,
+        ) = checked(
+            GAINS,
+            "agent.pilot",
+            heading_gain_per_s=heading_gain_per_s,
+            yaw_time_constant_s=yaw_time_constant_s,
+            surge_time_constant_s=surge_time_constant_s,
+            slow_radius_m=slow_radius_m,
+            min_speed_fraction=min_speed_fraction,
+        )
         constants = Constants(
             gain=heading_gain_per_s,
             top_rate=robot.top_yaw_rate_rad_s,

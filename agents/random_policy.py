@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from agents.base import Controller
+from sandbox.params import Rule
 
 
 class RandomController(Controller):
@@ -15,13 +16,11 @@ class RandomController(Controller):
         hold_steps: control steps each action is held for (at least 1).
 
     Raises:
-        ValueError: when ``hold_steps`` is below 1.
+        ConfigError: when ``hold_steps`` is not a whole number >= 1.
     """
 
     def __init__(self, hold_steps: int = 1):
-        if hold_steps < 1:
-            raise ValueError(f"hold_steps={hold_steps} must be >= 1")
-        self.hold_steps = hold_steps
+        self.hold_steps = Rule(int, ge=1).check(hold_steps, "agent.hold_steps")
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:

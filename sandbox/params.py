@@ -128,6 +128,12 @@ class Rule:
         )
 
 
+def checked(rules: Mapping[str, Rule], where: str, **values: Any) -> list[Any]:
+    """Each keyword's value checked by its rule in ``rules``, in the order given; keys in the
+    messages read ``<where>.<name>`` (e.g. ``agent.cruise_speed``)."""
+    return [rules[name].check(value, f"{where}.{name}") for name, value in values.items()]
+
+
 def ruled(default: Any = dataclasses.MISSING, **rule: Any) -> Any:
     """A dataclass field with a ``Rule`` (see ``Rule`` for the keywords)."""
     return dataclasses.field(default=default, metadata={"rule": Rule(**rule)})

@@ -119,6 +119,67 @@ def test_unknown_agents_and_targets_give_one_line_errors():
         agents.instantiate({"_target_": "no_such.Module"})
 
 
+@pytest.mark.parametrize(
+    ("name", "params", "message"),
+    [
+        (
+            "apf",
+            {"cruise_speed": math.nan},
+            "agent.cruise_speed=nan must be a finite number in (0, 1]",
+        ),
+        (
+            "apf",
+            {"attraction": "abc"},
+            "agent.attraction='abc' must be a finite number in [0, 1e+06]",
+        ),
+        (
+            "apf",
+            {"influence_m": -1},
+            "agent.influence_m=-1 must be a finite number in (0, 100] (m)",
+        ),
+        (
+            "basic",
+            {"avoid_speed": math.nan},
+            "agent.avoid_speed=nan must be a finite number in (0, 1]",
+        ),
+        (
+            "basic",
+            {"avoid_turn_deg": 1e9},
+            "agent.avoid_turn_deg=1e+09 must be a finite number in [0, 180]",
+        ),
+        ("basic", {"lag_m": math.nan}, "agent.lag_m=nan must be a finite number in [0, 1] (m)"),
+        (
+            "fuzzy",
+            {"turning_radius_m": -1},
+            "agent.turning_radius_m=-1 must be a finite number in (0, 10]",
+        ),
+        ("fuzzy", {"cruise_speed": 2}, "agent.cruise_speed=2 must be a finite number in (0, 1]"),
+        (
+            "fuzzy",
+            {"pilot": {"heading_gain_per_s": math.inf}},
+            "agent.pilot.heading_gain_per_s=inf",
+        ),
+        (
+            "fuzzy",
+            {"ignore_beyond_target": "no"},
+            "agent.ignore_beyond_target='no' must be true or false",
+        ),
+        (
+            "orca",
+            {"max_neighbors": 2.5},
+            "agent.max_neighbors=2.5 must be a whole number in [0, 10000]",
+        ),
+        ("random", {"hold_steps": 0}, "agent.hold_steps=0 must be a whole number >= 1"),
+    ],
+)
+def test_a_controller_parameter_out_of_range_is_a_one_line_error(name, params, message):
+    if name == "orca":
+        pytest.importorskip("pyrvo")
+    with pytest.raises(ConfigError) as raised:
+        agents.make(name, **params)
+    assert str(raised.value).startswith(message) and "\n" not in str(raised.value)
+
+
 def test_a_controller_of_your_own_plugs_in_through_instantiate():
     result = subprocess.run(
         [sys.executable, str(ROOT / "examples" / "03_own_controller.py")],

@@ -79,7 +79,7 @@ def test_the_batched_path_gates_like_the_single_one():
         ("speed_mode", "fast", "speed_mode='fast' is unknown"),
         ("side_gate_m", 2.0, r"side_gate_m=2.0 must be null, 'eq14' or a distance in \(0, 0.8\]"),
         ("side_gate_m", "wide", "side_gate_m='wide'"),
-        ("cruise_speed", math.nan, r"cruise_speed=nan must be in \(0, 1\]"),
+        ("cruise_speed", math.nan, r"agent.cruise_speed=nan must be a finite number in \(0, 1\]"),
         ("tie", "right", "tie='right' is unknown"),
     ],
 )

@@ -26,7 +26,7 @@ import numpy as np
 from agents.fuzzy.inference import infer, infer_one
 from agents.fuzzy.rulebase import STEP_HI, RuleBase
 from agents.fuzzy.table import ResponseTable
-from agents.guidance import GuidanceController, safety_distances_m
+from agents.guidance import CRUISE, GuidanceController, safety_distances_m
 from sandbox import contract
 from sandbox.params import ConfigError
 
@@ -98,8 +98,7 @@ class FuzzyController(GuidanceController):
             raise ConfigError(f"inference={inference!r} is unknown; choose one of {INFERENCES}")
         if speed_mode not in SPEED_MODES:
             raise ConfigError(f"speed_mode={speed_mode!r} is unknown; choose one of {SPEED_MODES}")
-        if not 0.0 < cruise_speed <= 1.0:
-            raise ConfigError(f"cruise_speed={cruise_speed!r} must be in (0, 1] (of top speed)")
+        cruise_speed = CRUISE.check(cruise_speed, "agent.cruise_speed")
         self.rules = RuleBase.from_yaml(table=table, combine=combine, vz=vz, tie=tie)
         self.table = ResponseTable.build(self.rules) if inference == "table" else None
         self.speed_mode, self.cruise_speed = speed_mode, cruise_speed
