@@ -233,3 +233,25 @@ def test_the_scenario_pictures_example_writes_one_picture_per_scenario(tmp_path)
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == [f"scenario_{s}.png" for s in config_names("scenario")]
     assert {"front", "side", "random", "multi"} <= set(config_names("scenario"))
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--vz", "bogus", "--plot", "x.png"], "vz='bogus' is unknown"),
+        (["--plot", "no_such_folder/x.png"], "the folder 'no_such_folder' does not exist"),
+        (["--plot", "x.xyz"], "matplotlib writes no '.xyz' files"),
+    ],
+)
+def test_the_fuzzy_inspector_refuses_bad_input_before_plotting(args, words, tmp_path):
+    done = subprocess.run(
+        [sys.executable, "-m", "agents.fuzzy", *args],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    last = done.stderr.strip().splitlines()[-1]
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert last.startswith("python -m agents.fuzzy: error: ") and words in last
+    assert not list(tmp_path.iterdir())

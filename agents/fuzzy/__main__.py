@@ -12,7 +12,9 @@ the obstacle distance d (cm) and the target bearing alpha (deg), in the paper's 
 from __future__ import annotations
 
 import argparse
+import os
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -27,6 +29,7 @@ from agents.fuzzy.rulebase import (
     table_names,
 )
 from agents.fuzzy.table import ResponseTable, table_error
+from sandbox.params import ConfigError
 
 
 def plot_surfaces(path: str, side: str = "left", vz: str = "VS") -> None:
@@ -59,6 +62,20 @@ def plot_surfaces(path: str, side: str = "left", vz: str = "VS") -> None:
     fig.suptitle(f"Obstacle on the {side}; paper convention (negative = left); VZ read as {vz}")
     fig.tight_layout()
     fig.savefig(path, dpi=72)
+
+
+def plot_path_problem(path: Path) -> str | None:
+    """Why the figure cannot be written to ``path`` (no such folder, a format matplotlib does
+    not write), or None: checked before the surfaces are computed."""
+    from matplotlib.figure import Figure
+
+    formats = Figure().canvas.get_supported_filetypes()
+    if path.suffix and path.suffix[1:].lower() not in formats:
+        return f"matplotlib writes no {path.suffix!r} files; give one of {sorted(formats)}"
+    folder = path.parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        return f"the folder {str(folder)!r} does not exist or cannot be written"
+    return None
 
 
 def print_table_errors(vz: str = "VS", n_random: int = 100_000) -> None:
@@ -95,6 +112,14 @@ def main() -> None:
     args = parser.parse_args()
     if not (args.plot or args.table_error):
         parser.error("nothing to do: give --plot PNG and/or --table-error")
+    try:
+        RuleBase.from_yaml(vz=args.vz)
+    except ConfigError as error:
+        parser.error(str(error))
+    if args.plot:
+        problem = plot_path_problem(Path(args.plot))
+        if problem:
+            parser.error(f"--plot {args.plot}: {problem}")
     if args.plot:
         plot_surfaces(args.plot, args.side, args.vz)
         print(f"wrote {args.plot}")
