@@ -107,7 +107,11 @@ def episode_outcomes(env, controllers, seed: int) -> list[tuple[str, bool, int]]
 
 
 def main(overrides: list[str]) -> None:
-    """Run the condition and print the table of ends and the bound's estimate."""
+    """Run the condition and print the table of ends and the bound's estimate (with ``-h`` or
+    ``--help``, this module's description)."""
+    if any(item in ("-h", "--help") for item in overrides):
+        print(__doc__.strip())
+        return
     keys = {item.split("=", 1)[0] for item in overrides}
     overrides = [item for key, items in DEFAULTS.items() if key not in keys for item in items] + [
         *overrides

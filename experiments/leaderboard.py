@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import os
 import subprocess
 import sys
 from collections.abc import Sequence
@@ -147,7 +148,13 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", help="comma-separated task names (default: every task)")
     parser.add_argument("--seeds", type=int, help="episodes per task and controller")
-    parser.add_argument("--out", type=Path, default=Path("results") / "leaderboard")
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=Path(os.environ.get("SUR_RESULTS", "results")) / "leaderboard",
+        help="folder of the sweeps and the table (default: $SUR_RESULTS/leaderboard, or "
+        "results/leaderboard)",
+    )
     parser.add_argument("--publish", type=Path, help="also write the Markdown table here")
     parser.add_argument(
         "--run",

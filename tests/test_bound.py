@@ -28,3 +28,8 @@ def test_a_bad_key_is_a_one_line_error(capsys):
         bound.main(["seeds=0"])
     assert stop.value.code == 2
     assert capsys.readouterr().err.strip().count("\n") == 0
+
+
+def test_help_prints_what_the_bound_is(capsys):
+    bound.main(["--help"])
+    assert "mover from behind" in capsys.readouterr().out

@@ -97,3 +97,10 @@ def test_bad_input_is_one_line_and_exit_2(argv, message, capsys):
         leaderboard.main(argv)
     err = capsys.readouterr().err
     assert stop.value.code == 2 and message in err and err.strip().count("\n") == 0
+
+
+def test_the_sweeps_go_under_the_results_root(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("SUR_RESULTS", str(tmp_path))
+    with pytest.raises(SystemExit), cli.bad_input_exits():
+        leaderboard.main(["--tasks", "solo", "--run", "none"])
+    assert f"no episodes.csv in ['{tmp_path}/leaderboard/solo/planners'" in capsys.readouterr().err
