@@ -179,6 +179,7 @@ def launch(config_name: str, argv: list[str]) -> int:
     multirun into the folder the checks fixed, and return the exit status: 1 if some job
     failed (the sweep folder's ``failed.json``), 130 after Ctrl-C, else 0."""
     os.environ[MAIN_PID] = f"{socket.gethostname()}:{os.getpid()}"  # before any worker starts
+    argv = [arg for arg in argv if arg not in ("-m", "--multirun")]  # a multirun already
     overrides = preflight.overrides_of(argv)
     master = None if overrides is None else preflight.master_config(config_name, overrides)
     argv = argv if master is None else chunked(argv, master)

@@ -243,6 +243,12 @@ def test_chunks_split_the_seeds_once_each_in_order(seeds, chunk):
         job.seeds_of(OmegaConf.merge(cfg, {"part": job.parts(cfg)}))
 
 
+def test_a_multirun_flag_out_of_hydra_habit_is_ignored_wherever_it_stands(tmp_path):
+    done = sweep(tmp_path, "agent=fuzzy", "-m", *TINY)
+    assert done.returncode == 0, done.stderr
+    assert "1 jobs finished, 0 failed" in done.stdout + done.stderr
+
+
 def test_a_swept_seed_offset_adds_seeds_to_the_same_condition(tmp_path):
     tiny = [arg for arg in TINY if not arg.startswith("seeds=")]
     (tmp_path / "parts").mkdir(), (tmp_path / "whole").mkdir()
