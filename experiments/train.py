@@ -27,6 +27,7 @@ import json
 import logging
 import math
 import pickle
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -40,7 +41,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from agents import checkpoint as checkpoint_format
 from agents.torch_threads import set_torch_threads
-from experiments import cli, interrupts, job
+from experiments import cli, interrupts, job, preflight
 from experiments.ppo_settings import ppo_settings
 from sandbox.params import ConfigError
 
@@ -100,6 +101,17 @@ def save_trainer(folder: Path, model, venv) -> None:
         np.savez(f, **{k: np.asarray(v, np.float64) for k, v in zip(STATS, values, strict=True)})
 
 
+def require_trainer(folder: str) -> Path:
+    """``folder`` as a path, or a one-line error if it lacks a learner's state to continue."""
+    path, files = Path(folder), (TRAINER, TRAINER_STATS, checkpoint_format.META)
+    if not all((path / name).is_file() for name in files):
+        raise ConfigError(
+            f"init={folder!r} must be a run folder of python -m experiments.train holding "
+            f"{list(files)}"
+        )
+    return path
+
+
 def load_trainer(folder: str, model, venv) -> int:
     """Continue from the run in ``folder``: its policy and running statistics go into ``model``
     and ``venv`` (the optimiser starts afresh); the agent-steps that run had trained.
@@ -110,12 +122,7 @@ def load_trainer(folder: str, model, venv) -> int:
     """
     import torch
 
-    path, where = Path(folder), f"init={folder!r}"
-    files = (TRAINER, TRAINER_STATS, checkpoint_format.META)
-    if not all((path / name).is_file() for name in files):
-        raise ConfigError(
-            f"{where} must be a run folder of python -m experiments.train holding {list(files)}"
-        )
+    path, where = require_trainer(folder), f"init={folder!r}"
     try:
         state = torch.load(path / TRAINER, map_location="cpu", weights_only=True)
         with np.load(path / TRAINER_STATS, allow_pickle=False) as data:
@@ -221,18 +228,36 @@ def plot_curve(curve: pd.DataFrame, path: Path, title: str) -> None:
         plt.close(fig)
 
 
-def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
-    """Train as ``cfg`` says and write the run's files into ``folder``; the learning curve."""
-    steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
-    ppo_settings(cfg.train)  # before any world is built
-    n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
+def check(cfg: DictConfig) -> None:
+    """What ``preflight`` runs before Hydra makes the run folder: the counts, the learner's
+    hyperparameters, the rl extra, the folder ``init=`` continues from and one dry build of
+    the env; a one-line ``ConfigError`` for the first that is wrong."""
+    whole(cfg, "steps", 1), whole(cfg, "seed", 0)
+    for key in ("n_envs", "n_procs", "log_every"):
+        whole(cfg, key, 1)
+    ppo_settings(cfg.train)
     try:
         import stable_baselines3  # noqa: F401
-        import torch
+        import torch  # noqa: F401
     except ImportError as error:
         raise ConfigError(
             f"training needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
         ) from None
+    if cfg.init is not None:
+        require_trainer(str(cfg.init))
+    import sandbox
+
+    sandbox.parallel_env(**job.env_kwargs(cfg)).close()
+
+
+def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
+    """Train as ``cfg`` says (checked first, ``check``) and write the run's files into
+    ``folder``; the learning curve."""
+    check(cfg)
+    steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
+    n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
+    import torch
+
     import sandbox
 
     threads = set_torch_threads(cfg.train.torch_threads, "train.torch_threads")
@@ -310,5 +335,15 @@ def main(cfg: DictConfig) -> None:
         print(f"checkpoint in {folder}")
 
 
+def launch(argv: list[str]) -> int:
+    """Check the run with the command line ``argv`` before Hydra makes its folder or moves
+    ``results/train/latest``, then train; the exit status."""
+    preflight.plan("train", argv, check)
+    sys.argv[1:] = argv  # what hydra.main reads
+    with interrupts.held():  # Ctrl-C held back while Hydra works, let through in train
+        main()
+    return 0
+
+
 if __name__ == "__main__":
-    cli.main(interrupts.held()(main))  # Ctrl-C held back while Hydra works, let through in train
+    cli.main(lambda: launch(sys.argv[1:]))

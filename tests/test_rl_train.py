@@ -191,9 +191,10 @@ def test_a_learners_state_carrying_a_pickle_payload_is_refused(checkpoint, tmp_p
     [
         ("steps=-5", "steps=-5 must be a whole number >= 1"),
         ("train.learning_rate=nan", "train.learning_rate=nan must be a finite number in (0, 1]"),
+        ("train.bogus=1", "Could not override 'train.bogus'. Key 'bogus' is not in struct"),
     ],
 )
-def test_bad_training_input_is_a_one_line_error(arg, message, tmp_path):
+def test_bad_training_input_is_one_line_before_any_run_folder(arg, message, tmp_path):
     done = entry("experiments.train", [arg], tmp_path)
     assert done.returncode == 2 and done.stderr.strip() == f"error: {message}"
-    assert not list(tmp_path.glob("train/*/policy.pt"))
+    assert not (tmp_path / "train").exists()  # no folder made, latest not moved
