@@ -145,7 +145,9 @@ def readable(board: pd.DataFrame) -> pd.DataFrame:
 
 def main(argv: Sequence[str] | None = None) -> None:
     """Run the sweeps that are not finished, then write the table."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m experiments.leaderboard", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("--tasks", help="comma-separated task names (default: every task)")
     parser.add_argument("--seeds", type=int, help="episodes per task and controller")
     parser.add_argument(

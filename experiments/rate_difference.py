@@ -73,7 +73,9 @@ def read_episodes(sweep: Path, reference: str, rate: str) -> pd.DataFrame:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m experiments.rate_difference", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("sweep", type=Path, help="a sweep folder holding episodes.csv")
     parser.add_argument("--reference", default="fuzzy", help="agent label to compare against")
     parser.add_argument("--rate", default="success", help="a true/false column of episodes.csv")
