@@ -164,6 +164,28 @@ def seeds_of(cfg: DictConfig) -> range:
     return range(start, min(start + chunk, offset + seeds))
 
 
+SEED_KEYS = ("seeds", "seed_offset", "chunk", "part")
+"""Overrides that choose a job's seeds, not its condition."""
+
+
+def check_seeds(jobs: Sequence[tuple[list[str], DictConfig]]) -> None:
+    """No two of a sweep's ``jobs`` (overrides, composed config) of one condition may run the
+    same seed: a swept ``seeds=`` or an overlapping swept ``seed_offset=`` would give the
+    aggregate the same rows twice. Conditions are told apart by their overrides' text."""
+    runs: dict[tuple[str, ...], dict[int, list[str]]] = {}
+    for overrides, cfg in jobs:
+        condition = tuple(o for o in overrides if o.split("=", 1)[0].lstrip("+~") not in SEED_KEYS)
+        seen = runs.setdefault(condition, {})
+        for seed in seeds_of(cfg):
+            if seed in seen:
+                raise ConfigError(
+                    f"jobs '{' '.join(seen[seed])}' and '{' '.join(overrides)}' both run seed "
+                    f"{seed} of one condition; sweep seed_offset= in steps of seeds= to add "
+                    "seeds (seeds=10 seed_offset=0,10), or run one sweep per seeds="
+                )
+            seen[seed] = overrides
+
+
 def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     """Raise ``ConfigError`` now for what would make the job fail at its start: seeds, the
     scenario and its overrides (one trial layout is drawn), the robot, sonar and agent.

@@ -70,9 +70,9 @@ def sweeps(name: str, task, spec, seeds: int, out: Path) -> dict[str, tuple[Path
 
 def run_sweep(folder: Path, overrides: Sequence[str]) -> None:
     """Run one sweep into ``folder``; a failed sweep exits with its own status."""
-    command = [sys.executable, "-m", "experiments.sweep", *overrides]
-    print("$", cli.command("experiments.sweep", overrides), flush=True)
-    done = subprocess.run([*command, f"hydra.sweep.dir={folder}"], check=False)
+    argv = [*overrides, f"hydra.sweep.dir={cli.hydra_value(str(folder))}"]
+    print("$", cli.command("experiments.sweep", argv), flush=True)
+    done = subprocess.run([sys.executable, "-m", "experiments.sweep", *argv], check=False)
     if done.returncode:
         raise SystemExit(done.returncode)
 

@@ -28,6 +28,8 @@ class Normalization:
     norm_obs: bool = ruled(kind=bool)
     norm_reward: bool = ruled(kind=bool)
     clip_obs: float = ruled(gt=0, le=1e3, unit="standard deviations")
+    clip_reward: float = ruled(10.0, gt=0, le=1e3, unit="standard deviations")
+    epsilon: float = ruled(1e-8, gt=0, le=1)
 
     def __post_init__(self) -> None:
         validate(self, "train.normalize")
@@ -56,7 +58,9 @@ class PPOSettings:
     def __post_init__(self) -> None:
         if self.algorithm not in ALGORITHMS:
             choices = list(ALGORITHMS)
-            raise ConfigError(f"train.algorithm={show(self.algorithm)} is unknown: {choices}")
+            raise ConfigError(
+                f"train.algorithm={show(self.algorithm)} is unknown; choose one of {choices}"
+            )
         validate(self, "train")
         layers = self.net_arch
         if isinstance(layers, str | bytes) or not isinstance(layers, list | tuple) or not layers:
@@ -81,12 +85,16 @@ class PPOSettings:
 
     def learner_kwargs(self) -> dict[str, Any]:
         """The keyword arguments of SB3's ``PPO`` these settings give."""
-        keys = ["learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda"]
-        keys += ["clip_range", "ent_coef", "vf_coef", "max_grad_norm"]
-        return {key: getattr(self, key) for key in keys}
+        ours = {"algorithm", "net_arch", "normalize", "torch_threads"}
+        fields = [field.name for field in dataclasses.fields(self) if field.name not in ours]
+        return {name: getattr(self, name) for name in fields}
 
 
 def ppo_settings(train: DictConfig | Mapping[str, Any]) -> PPOSettings:
     """``cfg.train`` checked: every key known and in range, or a one-line ``ConfigError``."""
-    values = OmegaConf.to_container(train) if isinstance(train, DictConfig) else dict(train)
+    values = (
+        OmegaConf.to_container(train, resolve=True)
+        if isinstance(train, DictConfig)
+        else dict(train)
+    )
     return build(PPOSettings, values, "train")

@@ -90,7 +90,8 @@ def plan(
         if multirun and master.hydra.runtime.choices.get("hydra/sweeper") != "basic":
             return None
         if multirun:
-            jobs = grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
+            params = master.hydra.sweeper.params
+            jobs = grid(OmegaConf.to_container(params) if params else {}, overrides)
         else:
             jobs = [overrides]
         if jobs is None:

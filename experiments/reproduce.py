@@ -77,11 +77,9 @@ def check(parts: dict[str, list[str]], argv: list[str], top: Path) -> None:
     cli.register_resolvers()
     for name, overrides in parts.items():
         try:
-            preflight.plan(
-                "sweep",
-                part_argv(overrides, argv, top / name),
-                job.check,
-            )
+            plan = preflight.plan("sweep", part_argv(overrides, argv, top / name), job.check)
+            if plan is not None:
+                job.check_seeds(plan.jobs)
         except ConfigError as error:
             raise ConfigError(f"{cli.one_line(error)} (part {name})") from None
 

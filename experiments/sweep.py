@@ -117,27 +117,6 @@ def check_reference(plan: preflight.Plan, argv: list[str]) -> None:
         print(f"warning: {message}; without it there is no comparison table", file=sys.stderr)
 
 
-SEED_KEYS = ("seeds", "seed_offset", "chunk", "part")
-"""Overrides that choose a job's seeds, not its condition."""
-
-
-def check_seeds(plan: preflight.Plan) -> None:
-    """No two jobs of one condition may run the same seed: a swept ``seeds=`` or an overlapping
-    swept ``seed_offset=`` would give the aggregate the same rows twice."""
-    runs: dict[tuple[str, ...], dict[int, list[str]]] = {}
-    for overrides, cfg in plan.jobs:
-        condition = tuple(o for o in overrides if o.split("=", 1)[0].lstrip("+~") not in SEED_KEYS)
-        seen = runs.setdefault(condition, {})
-        for seed in job.seeds_of(cfg):
-            if seed in seen:
-                raise ConfigError(
-                    f"jobs '{' '.join(seen[seed])}' and '{' '.join(overrides)}' both run seed "
-                    f"{seed} of one condition; sweep seed_offset= in steps of seeds= to add "
-                    "seeds (seeds=10 seed_offset=0,10), or run one sweep per seeds="
-                )
-            seen[seed] = overrides
-
-
 def chunked(argv: list[str], master: DictConfig) -> list[str]:
     """``argv`` with ``part=0,1,..`` (and ``auto_chunk``'s ``chunk=``) added when each
     condition's seeds are split into several jobs. A resumed folder keeps the chunks it was run
@@ -185,7 +164,7 @@ def launch(config_name: str, argv: list[str]) -> int:
     argv = argv if master is None else chunked(argv, master)
     plan = preflight.plan(config_name, argv, functools.partial(job.check, built=set()), master)
     if plan is not None:
-        check_seeds(plan)
+        job.check_seeds(plan.jobs)
         check_reference(plan, argv)
     if plan is not None and not any(arg.startswith("hydra.sweep.dir=") for arg in argv):
         argv.append(f"hydra.sweep.dir={cli.hydra_value(str(plan.folder))}")

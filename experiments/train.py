@@ -26,6 +26,7 @@ import dataclasses
 import json
 import logging
 import math
+import os
 import pickle
 import sys
 import time
@@ -40,10 +41,11 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from agents import checkpoint as checkpoint_format
-from agents.torch_threads import set_torch_threads
+from agents.torch_threads import THREADS, set_torch_threads
 from experiments import cli, interrupts, job, preflight
 from experiments.ppo_settings import ppo_settings
 from sandbox.params import ConfigError
+from sandbox.vector import check_counts
 
 log = logging.getLogger(__name__)
 
@@ -230,12 +232,15 @@ def plot_curve(curve: pd.DataFrame, path: Path, title: str) -> None:
 
 def check(cfg: DictConfig) -> None:
     """What ``preflight`` runs before Hydra makes the run folder: the counts, the learner's
-    hyperparameters, the rl extra, the folder ``init=`` continues from and one dry build of
-    the env; a one-line ``ConfigError`` for the first that is wrong."""
-    whole(cfg, "steps", 1), whole(cfg, "seed", 0)
-    for key in ("n_envs", "n_procs", "log_every"):
-        whole(cfg, key, 1)
+    hyperparameters and threads, the rl extra, the files of the run ``init=`` continues from
+    and one dry build of the env; a one-line ``ConfigError`` for the first that is wrong. (The
+    ``init`` run's network and its files' contents are checked when the run starts.)"""
+    whole(cfg, "steps", 1)
+    whole(cfg, "seed", 0)
+    whole(cfg, "log_every", 1)
+    check_counts(whole(cfg, "n_envs", 1), whole(cfg, "n_procs", 1))
     ppo_settings(cfg.train)
+    THREADS.check(cfg.train.torch_threads, "train.torch_threads")
     try:
         import stable_baselines3  # noqa: F401
         import torch  # noqa: F401
@@ -245,15 +250,12 @@ def check(cfg: DictConfig) -> None:
         ) from None
     if cfg.init is not None:
         require_trainer(str(cfg.init))
-    import sandbox
-
-    sandbox.parallel_env(**job.env_kwargs(cfg)).close()
+    job.make_env(cfg).close()
 
 
 def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
-    """Train as ``cfg`` says (checked first, ``check``) and write the run's files into
+    """Train as ``cfg`` says (``check`` has passed it) and write the run's files into
     ``folder``; the learning curve."""
-    check(cfg)
     steps, seed = whole(cfg, "steps", 1), whole(cfg, "seed", 0)
     n_envs, n_procs, every = (whole(cfg, key, 1) for key in ("n_envs", "n_procs", "log_every"))
     import torch
@@ -275,8 +277,8 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         if cfg.init is not None:
             if Path(str(cfg.init)).resolve() == folder.resolve():
                 raise ConfigError(
-                    f"init={cfg.init!r} is this run's own folder (a latest link points at the "
-                    "run starting); give the folder of the run to continue"
+                    f"init={cfg.init!r} is this run's own folder (hydra.run.dir); give the "
+                    "folder of the run to continue"
                 )
             init = {"run": str(cfg.init), "steps": load_trainer(str(cfg.init), model, venv)}
         meta = {
@@ -336,13 +338,29 @@ def main(cfg: DictConfig) -> None:
 
 
 def launch(argv: list[str]) -> int:
-    """Check the run with the command line ``argv`` before Hydra makes its folder or moves
-    ``results/train/latest``, then train; the exit status."""
-    preflight.plan("train", argv, check)
+    """Check the run (or every run of a ``-m`` multirun) with the command line ``argv`` before
+    Hydra makes a folder or moves ``results/train/latest``, then train; the exit status.
+    ``init=`` is resolved first: ``init=results/train/latest`` is the newest run before this
+    one, not this run's own folder, which Hydra points the link at when it starts."""
+    argv = [resolved_init(arg) for arg in argv]
+    multirun = any(arg in ("-m", "--multirun") for arg in argv)
+    preflight.plan("train", [*argv, "hydra.mode=MULTIRUN"] if multirun else argv, check)
     sys.argv[1:] = argv  # what hydra.main reads
     with interrupts.held():  # Ctrl-C held back while Hydra works, let through in train
         main()
     return 0
+
+
+def resolved_init(arg: str) -> str:
+    """An ``init=<folder>`` override that goes through a link (``results/train/latest``) with
+    the folder the link points at, relative as given; any other argument as it is."""
+    key, _, value = arg.partition("=")
+    if key != "init" or value in ("", "null") or "," in value:
+        return arg
+    target = Path(value).resolve()
+    if target == Path(value).absolute():
+        return arg
+    return f"init={cli.hydra_value(os.path.relpath(target))}"
 
 
 if __name__ == "__main__":

@@ -131,6 +131,16 @@ class _Remote:
         return self.connection.recv()
 
 
+def check_counts(n_envs: int, n_procs: int) -> None:
+    """A one-line ``ConfigError`` unless both are whole numbers >= 1 and ``n_procs <= n_envs``
+    (a worker process steps at least one copy)."""
+    for key, value in (("n_envs", n_envs), ("n_procs", n_procs)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ConfigError(f"{key}={value!r} must be a whole number >= 1")
+    if n_procs > n_envs:
+        raise ConfigError(f"n_procs={n_procs} must be at most n_envs={n_envs}")
+
+
 class SURVecEnv(VecEnv):
     """``n_envs`` worlds of ``sandbox.parallel_env(**config)``, one slot per robot (see the
     module docstring for what each slot reports).
@@ -147,11 +157,7 @@ class SURVecEnv(VecEnv):
     """
 
     def __init__(self, n_envs: int, n_procs: int = 1, **config: Any):
-        for key, value in (("n_envs", n_envs), ("n_procs", n_procs)):
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ConfigError(f"{key}={value!r} must be a whole number >= 1")
-        if n_procs > n_envs:
-            raise ConfigError(f"n_procs={n_procs} must be at most n_envs={n_envs}")
+        check_counts(n_envs, n_procs)
         probe = SURParallelEnv(**config)
         self.robots = len(probe.possible_agents)
         observation_space = probe.observation_space(probe.possible_agents[0])

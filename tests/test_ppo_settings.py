@@ -47,7 +47,7 @@ def test_the_shipped_file_passes_as_written():
         ("n_epochs", 2.5, "train.n_epochs=2.5 must be a whole number in [1, 1000]"),
         ("max_grad_norm", -1, "train.max_grad_norm=-1 must be a finite number in (0, 1e+06]"),
         ("ent_coef", "high", "train.ent_coef='high' must be a finite number in [0, 100]"),
-        ("algorithm", "sac", "train.algorithm='sac' is unknown: ['ppo']"),
+        ("algorithm", "sac", "train.algorithm='sac' is unknown; choose one of ['ppo']"),
         ("net_arch", [64, 0], "train.net_arch=[64, 0] must be a non-empty list of hidden layers"),
         ("net_arch", [], "train.net_arch=[] must be a non-empty list of hidden layers"),
         (

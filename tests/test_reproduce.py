@@ -136,13 +136,20 @@ def test_reproduce_writes_the_report_and_its_tables(tmp_path):
     assert len(pairs) == 2 and (pairs["sim_vs_real_dev_m"] >= 0).all()
 
 
-def test_bad_input_stops_the_reproduction_before_any_part_runs(tmp_path):
+@pytest.mark.parametrize(
+    ("arg", "start"),
+    [
+        ("seeds=-1", "error: seeds=-1 must be a whole number >= 1"),
+        ("seeds=2,3", "error: jobs '"),  # two jobs of a condition would run seeds 0 and 1
+    ],
+)
+def test_bad_input_stops_the_reproduction_before_any_part_runs(arg, start, tmp_path):
     done = subprocess.run(
-        [sys.executable, "-m", "experiments.reproduce", "seeds=-1"],
+        [sys.executable, "-m", "experiments.reproduce", arg],
         cwd=tmp_path, env=ENV, capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert done.returncode == 2
     (line,) = done.stderr.strip().splitlines()
-    assert line.startswith("error: seeds=-1 must be a whole number >= 1")
+    assert line.startswith(start)
     assert line.endswith("(part ablation)")
     assert not (tmp_path / "results").exists()

@@ -198,3 +198,20 @@ def test_bad_training_input_is_one_line_before_any_run_folder(arg, message, tmp_
     done = entry("experiments.train", [arg], tmp_path)
     assert done.returncode == 2 and done.stderr.strip() == f"error: {message}"
     assert not (tmp_path / "train").exists()  # no folder made, latest not moved
+
+
+def test_init_through_a_link_is_the_run_the_link_points_at(tmp_path, monkeypatch):
+    from experiments.train import resolved_init
+
+    (tmp_path / "run_a").mkdir()
+    (tmp_path / "latest").symlink_to(tmp_path / "run_a")
+    monkeypatch.chdir(tmp_path)
+    assert resolved_init("init=latest") == "init=run_a"  # fixed before Hydra moves the link
+    assert resolved_init("init=run_a") == "init=run_a"
+    assert resolved_init("init=null") == "init=null" and resolved_init("seed=1") == "seed=1"
+
+
+def test_a_multirun_of_trainings_is_checked_before_any_folder(tmp_path):
+    done = entry("experiments.train", ["-m", "seed=0,-1", "steps=512"], tmp_path)
+    assert done.returncode == 2 and done.stderr.startswith("error: seed=-1 must be a whole number")
+    assert not (tmp_path / "train").exists()

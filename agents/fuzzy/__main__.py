@@ -116,10 +116,9 @@ def main() -> None:
         RuleBase.from_yaml(vz=args.vz)
     except ConfigError as error:
         parser.error(str(error))
-    if args.plot:
-        problem = plot_path_problem(Path(args.plot))
-        if problem:
-            parser.error(f"--plot {args.plot}: {problem}")
+    problem = args.plot and plot_path_problem(Path(args.plot))
+    if problem:
+        parser.error(f"--plot {args.plot}: {problem}")
     if args.plot:
         plot_surfaces(args.plot, args.side, args.vz)
         print(f"wrote {args.plot}")
