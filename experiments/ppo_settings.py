@@ -13,6 +13,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from agents.torch_threads import THREADS
 from sandbox.params import ConfigError, Rule, build, ruled, show, validate
 
 ALGORITHMS = ("ppo",)
@@ -37,8 +38,8 @@ class Normalization:
 
 @dataclasses.dataclass(frozen=True)
 class PPOSettings:
-    """``conf/train/ppo.yaml``, every value checked; ``torch_threads`` is checked where it is
-    set (``agents.torch_threads``)."""
+    """``conf/train/ppo.yaml``, every value checked (``torch_threads`` by the rule of
+    ``agents.torch_threads``, which sets them)."""
 
     algorithm: str
     learning_rate: float = ruled(gt=0, le=1)
@@ -78,6 +79,8 @@ class PPOSettings:
         object.__setattr__(
             self, "normalize", build(Normalization, self.normalize, "train.normalize")
         )
+        threads = THREADS.check(self.torch_threads, "train.torch_threads")
+        object.__setattr__(self, "torch_threads", threads)
 
     @staticmethod
     def _layers() -> str:

@@ -41,7 +41,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from agents import checkpoint as checkpoint_format
-from agents.torch_threads import THREADS, set_torch_threads
+from agents.torch_threads import set_torch_threads
 from experiments import cli, interrupts, job, preflight
 from experiments.ppo_settings import ppo_settings
 from sandbox.params import ConfigError
@@ -240,7 +240,6 @@ def check(cfg: DictConfig) -> None:
     whole(cfg, "log_every", 1)
     check_counts(whole(cfg, "n_envs", 1), whole(cfg, "n_procs", 1))
     ppo_settings(cfg.train)
-    THREADS.check(cfg.train.torch_threads, "train.torch_threads")
     try:
         import stable_baselines3  # noqa: F401
         import torch  # noqa: F401
