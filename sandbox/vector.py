@@ -29,7 +29,7 @@ import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices
 
 from sandbox.env import SURParallelEnv
-from sandbox.params import ConfigError
+from sandbox.params import ConfigError, Rule
 from sandbox.wrappers import FixedAgents
 
 
@@ -135,8 +135,7 @@ def check_counts(n_envs: int, n_procs: int) -> None:
     """A one-line ``ConfigError`` unless both are whole numbers >= 1 and ``n_procs <= n_envs``
     (a worker process steps at least one copy)."""
     for key, value in (("n_envs", n_envs), ("n_procs", n_procs)):
-        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            raise ConfigError(f"{key}={value!r} must be a whole number >= 1")
+        Rule(int, ge=1).check(value, key)
     if n_procs > n_envs:
         raise ConfigError(f"n_procs={n_procs} must be at most n_envs={n_envs}")
 
