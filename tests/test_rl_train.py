@@ -150,10 +150,12 @@ def test_a_run_continues_from_the_learners_state_of_another(checkpoint, tmp_path
     with np.load(checkpoint / "trainer.npz") as stats:
         np.testing.assert_array_equal(venv.obs_rms.mean, stats["obs_mean"])
         assert venv.ret_rms.count == stats["ret_count"] > 20000
-    done = entry("experiments.train", [*SMOKE[1:], "steps=4096", f"init={checkpoint}"], tmp_path)
+    args = [*SMOKE[1:], "steps=4096", f"init={checkpoint}", "train.torch_threads=2"]
+    done = entry("experiments.train", args, tmp_path)
     assert done.returncode == 0, done.stderr[-2000:]
     meta = json.loads((tmp_path / "train" / "latest" / "checkpoint.json").read_text())
     assert meta["init"] == {"run": str(checkpoint), "steps": 20480} and meta["steps"] == 4096
+    assert "torch on 2 thread(s)" in (tmp_path / "train" / "latest" / "train.log").read_text()
 
 
 @pytest.mark.parametrize(
