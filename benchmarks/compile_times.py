@@ -37,7 +37,7 @@ def main() -> None:
     from numba.core import event  # after NUMBA_CACHE_DIR is set
 
     with event.install_recorder("numba:compile") as recorder:
-        from sandbox import warmup
+        from experiments import warmup
 
         warmup.warm_world()
         warmup.warm_controllers()

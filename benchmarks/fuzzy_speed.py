@@ -49,6 +49,7 @@ class SkfuzzyPlanner:
     def __init__(self, rules: RuleBase):
         levels = np.arange(K + 1) / K
         self.all_rules = rules.combine == "all_rules"
+        self.tie_to_target = rules.tie == "target"
         if self.all_rules:
             self.sims = [skfuzzy_simulation(rules.table, rules.vz, SIDES, levels)]
         else:
@@ -59,7 +60,8 @@ class SkfuzzyPlanner:
             sim = self.sims[0]
             sim.input["d_left"], sim.input["d_right"] = d_left_cm, d_right_cm
         else:
-            sim = self.sims[0 if d_left_cm <= d_right_cm else 1]
+            tie = d_left_cm == d_right_cm and self.tie_to_target and alpha_deg < 0
+            sim = self.sims[1 if d_left_cm > d_right_cm or tie else 0]  # as the tests' oracle
             sim.input["d"] = min(d_left_cm, d_right_cm)
         sim.input["alpha"] = alpha_deg
         sim.compute()
