@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+from numba import njit
 
 from sandbox.contract import Field
 from sandbox.params import RobotParams, ruled, validate
@@ -57,33 +58,39 @@ class Neighbours:
     def refresh(self, world) -> None:
         """Read the robots' and movers' positions and velocities in ``world``."""
         robots = world.robot_states
-        movers = world.mover_states()
-        n = len(robots)
-        xy = np.concatenate([robots[:, :2], movers[:, :2]])
-        vxy = np.concatenate([robots[:, 3:5], movers[:, 2:4]])
-        offset = xy[None, :, :] - robots[:, None, :2]  # (n, n + m, 2)
-        relative = vxy[None, :, :] - robots[:, None, 3:5]
-        distance = np.hypot(offset[..., 0], offset[..., 1])
-        distance[np.arange(n), np.arange(n)] = np.inf  # not itself
-        distance[distance > self.params.range_m] = np.inf
-        c, s = np.cos(robots[:, 2])[:, None], np.sin(robots[:, 2])[:, None]
-        slots = self.params.slots
-        values = np.zeros((n, slots, 5))
-        order = np.argsort(distance, axis=1, kind="stable")[:, :slots]
-        for k in range(order.shape[1]):
-            j = order[:, k]
-            rows = np.arange(n)
-            seen = np.isfinite(distance[rows, j])
-            (dx, dy), (dvx, dvy) = offset[rows, j].T, relative[rows, j].T
-            body = np.stack(
-                [
-                    np.ones(n),
-                    c[:, 0] * dx + s[:, 0] * dy,
-                    -s[:, 0] * dx + c[:, 0] * dy,
-                    c[:, 0] * dvx + s[:, 0] * dvy,
-                    -s[:, 0] * dvx + c[:, 0] * dvy,
-                ],
-                axis=1,
-            )
-            values[:, k] = np.where(seen[:, None], body, 0.0)
-        self.values = values.reshape(n, slots * 5)
+        values = np.zeros((len(robots), self.params.slots, 5))
+        psi = robots[:, 2]
+        track(robots, world.mover_states(), np.cos(psi), np.sin(psi), self.params.range_m, values)
+        self.values = values.reshape(len(robots), -1)
+
+
+@njit(cache=True)
+def track(robots, movers, cos, sin, reach, out):
+    """Fill ``out`` (n, slots, 5), zeros on entry, from robot states (x, y, psi, vx, vy, r),
+    mover states (x, y, vx, vy) and the cosine and sine of each robot's heading: for robot i,
+    the nearest other bodies within ``reach``, nearest first (the lower index on a tie).
+
+    One compiled pass over a few bodies, where numpy would spend a microsecond on each of some
+    thirty small operations a step."""
+    n, slots = robots.shape[0], out.shape[1]
+    xy = np.empty((n + movers.shape[0], 4))  # every body's x, y, vx, vy
+    xy[:n, :2], xy[:n, 2:] = robots[:, :2], robots[:, 3:5]
+    xy[n:] = movers
+    distance = np.empty(len(xy))
+    for i in range(n):
+        for j in range(len(xy)):
+            d = np.hypot(xy[j, 0] - robots[i, 0], xy[j, 1] - robots[i, 1])
+            distance[j] = np.inf if j == i or d > reach else d
+        for k in range(slots):
+            j = np.argmin(distance)  # the first of equal minima
+            if not np.isfinite(distance[j]):
+                break
+            distance[j] = np.inf
+            dx, dy = xy[j, 0] - robots[i, 0], xy[j, 1] - robots[i, 1]
+            dvx, dvy = xy[j, 2] - robots[i, 3], xy[j, 3] - robots[i, 4]
+            c, s = cos[i], sin[i]
+            out[i, k, 0] = 1.0
+            out[i, k, 1] = c * dx + s * dy
+            out[i, k, 2] = -s * dx + c * dy
+            out[i, k, 3] = c * dvx + s * dvy
+            out[i, k, 4] = -s * dvx + c * dvy

@@ -14,6 +14,7 @@ import agents
 import sandbox
 from experiments.episode import run_episode
 from sandbox import contract
+from sandbox.neighbours import track
 
 TRACKED = ["sonar", "neighbours"]
 ACTIONS = np.array([[1.0, 0.2], [0.6, -0.4], [1.0, 0.0], [0.3, 1.0]], np.float32)
@@ -56,6 +57,21 @@ def test_the_tracker_reads_the_nearest_bodies_in_the_body_frame():
         live = {a: ACTIONS[k] for k, a in enumerate(env.possible_agents) if a in env.agents}
         obs, *_ = env.step(live)
     assert seen > 0  # some robot tracked a neighbour
+
+
+def test_the_kernel_orders_by_distance_breaks_ties_by_index_and_ignores_what_is_out_of_reach():
+    """Robot 0 at the origin facing +y (90 degrees); robot 1 and the first mover 1 m away
+    (a tie), robot 2 0.5 m away, the second mover beyond the 1.5 m reach."""
+    robots = np.array([[0, 0, math.pi / 2, 0.1, 0, 0], [1, 0, 0, 0, 0, 0], [0, 0.5, 0, 0, 0, 0]])
+    movers = np.array([[0.0, -1.0, 0.0, 0.1], [2.0, 0.0, 0.0, 0.0]])
+    out = np.zeros((3, 4, 5))
+    psi = robots[:, 2]
+    track(robots, movers, np.cos(psi), np.sin(psi), 1.5, out)
+    # body frame of robot 0: ahead is +y, left is -x; relative velocity (-0.1, 0) or (-0.1, 0.1)
+    np.testing.assert_allclose(out[0, 0], [1, 0.5, 0, 0, 0.1], atol=1e-12)  # robot 2
+    np.testing.assert_allclose(out[0, 1], [1, 0, -1, 0, 0.1], atol=1e-12)  # robot 1 (index 1)
+    np.testing.assert_allclose(out[0, 2], [1, -1, 0, 0.1, 0.1], atol=1e-12)  # mover 0 (index 3)
+    np.testing.assert_array_equal(out[0, 3], 0.0)  # mover 1 is 2 m away: an empty slot
 
 
 def test_a_robot_alone_reads_empty_slots():
