@@ -1,6 +1,7 @@
 """Env steps per second against the bare world, MPE2's simple_spread and VMAS's navigation.
 
-For ``front`` and for ``multi`` with 4 and 16 robots it prints the PettingZoo env's steps/s
+For ``front`` and for ``multi`` with 4 and 16 robots (and with 4 robots carrying the neighbour
+tracker beside the sonar) it prints the PettingZoo env's steps/s
 and agent-steps/s next to the world's own steps/s (the same world stepped directly with the
 same thrust). Then, in the same run, the peers of the ``bench`` extra
 (``pip install -e .[bench]``): MPE2 ``simple_spread`` (N=3, continuous, random actions; named
@@ -113,6 +114,7 @@ def main() -> None:
     for name, config in [
         ("front", {"scenario": "front"}),
         ("multi-4", {"scenario": "multi", "robots": 4}),
+        ("multi-4 tracker", {"scenario": "multi", "robots": 4, "sensors": ["sonar", "neighbours"]}),
         ("multi-16", {"scenario": "multi", "robots": 16}),
     ]:
         env_rate, world_rate, n = env_rates(config)

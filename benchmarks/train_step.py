@@ -25,8 +25,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 from hydra import compose, initialize_config_module  # noqa: E402
+from omegaconf import DictConfig  # noqa: E402
 
 import sandbox  # noqa: E402
+from agents.torch_threads import set_torch_threads  # noqa: E402
 from experiments import cli, job  # noqa: E402
 from experiments.train import make_model  # noqa: E402
 
@@ -78,14 +80,19 @@ def stepping_rate(cfg, procs: int, steps: int) -> float:
     return actions.shape[0] * venv.num_envs / seconds
 
 
-def main(steps: int = STEPS) -> None:
-    import supersuit
-    import torch
-
+def recipe() -> DictConfig:
+    """The trainer's config on ``multi`` with 4 robots; torch on the threads the trainer uses."""
     cli.register_resolvers()
     with initialize_config_module("conf", version_base="1.3"):
         cfg = compose("train", overrides=["scenario=multi", "robots=4"])
-    torch.set_num_threads(int(cfg.train.torch_threads))
+    set_torch_threads(cfg.train.torch_threads, "train.torch_threads")
+    return cfg
+
+
+def main(steps: int = STEPS) -> None:
+    import supersuit
+
+    cfg = recipe()
     ours = sandbox.vec_env(cfg.n_envs, **job.env_kwargs(cfg))
     name, spread = simple_spread(4)
     theirs = supersuit.concat_vec_envs_v1(

@@ -41,3 +41,15 @@ def test_the_speed_benchmarks_skfuzzy_planner_picks_the_side_the_planner_does(in
     ours = infer_one(d_left_cm / 100, d_right_cm / 100, -math.radians(alpha_deg), rules)
     assert -math.degrees(ours[0]) == pytest.approx(theta_deg, abs=1e-6)
     assert ours[1] == pytest.approx(step, abs=1e-9)
+
+
+def test_the_training_benchmark_trains_with_the_trainers_config():
+    pytest.importorskip("stable_baselines3")
+    import sandbox
+    from benchmarks import train_step
+    from experiments import job
+
+    cfg = train_step.recipe()
+    venv = sandbox.vec_env(cfg.n_envs, **job.env_kwargs(cfg))
+    rate, share = train_step.train_rate(cfg, venv, 1024, ("success",))
+    assert rate > 0 and 0 < share < 1
