@@ -86,30 +86,34 @@ readme: $(STAMP)
 # leaderboard, which plays them against every other controller.
 SAFE := env.terminate_on_collision=true env.reward.contact=-10 train.batch_size=512 train.n_epochs=5
 SHIP := policy.pt normalization.npz checkpoint.json config.yaml train.log curve.csv curve.png
-# The 4-robot policy in three runs: from scratch with contacts that do not end the episode (a
-# contact and every second in contact cost reward), then twice on from the learner before,
-# each time with a dearer contact and a smaller learning rate. The first two runs ship as
-# stage1/ and stage2/, what the next one continues from.
+# The 4-robot policy in four runs: from scratch with contacts that do not end the episode (a
+# contact and every second in contact cost reward), then three times on from the learner
+# before, each time with a dearer contact or a smaller learning rate. The first three runs ship
+# as stage1/, stage2/ and stage3/, what the next one continues from.
 MULTI4 := scenario=multi robots=4 'sensor=[sonar,neighbours]' env.terminate_on_collision=false \
 	env.reward.in_contact_per_s=-5 train.batch_size=512 train.n_epochs=5 n_envs=8 log_every=262144
 STAGE1 := checkpoints/ppo_multi4_neighbours/stage1
 STAGE2 := checkpoints/ppo_multi4_neighbours/stage2
+STAGE3 := checkpoints/ppo_multi4_neighbours/stage3
 readme-rl: $(DEV_STAMP)
 	$(PY) -m experiments.train scenario=solo robots=null n_envs=16 $(SAFE) steps=524288 \
 		log_every=131072
 	mkdir -p checkpoints/ppo_solo && cd results/train/latest && cp $(SHIP) $(CURDIR)/checkpoints/ppo_solo/
 	$(PY) -m experiments.train $(MULTI4) env.reward.contact=-10 steps=12582912
-	rm -rf checkpoints/ppo_multi4_neighbours && mkdir -p $(STAGE1) $(STAGE2)
+	rm -rf checkpoints/ppo_multi4_neighbours && mkdir -p $(STAGE1) $(STAGE2) $(STAGE3)
 	cd results/train/latest && cp $(SHIP) trainer.pt trainer.npz $(CURDIR)/$(STAGE1)/
 	$(PY) -m experiments.train $(MULTI4) env.reward.contact=-25 train.learning_rate=1e-4 \
 		steps=6291456 init=$(STAGE1)
 	cd results/train/latest && cp $(SHIP) trainer.pt trainer.npz $(CURDIR)/$(STAGE2)/
 	$(PY) -m experiments.train $(MULTI4) env.reward.contact=-50 train.learning_rate=5e-5 \
 		steps=6291456 init=$(STAGE2)
+	cd results/train/latest && cp $(SHIP) trainer.pt trainer.npz $(CURDIR)/$(STAGE3)/
+	$(PY) -m experiments.train $(MULTI4) env.reward.contact=-50 train.learning_rate=2.5e-5 \
+		steps=6291456 init=$(STAGE3)
 	cd results/train/latest && cp $(SHIP) $(CURDIR)/checkpoints/ppo_multi4_neighbours/
 	for run in ppo_solo ppo_multi4_neighbours; do \
 		cp checkpoints/$$run/curve.png $(FIGURES)/curve_$$run.png; done
-	for stage in stage1 stage2; do cp checkpoints/ppo_multi4_neighbours/$$stage/curve.png \
+	for stage in stage1 stage2 stage3; do cp checkpoints/ppo_multi4_neighbours/$$stage/curve.png \
 		$(FIGURES)/curve_ppo_multi4_neighbours_$$stage.png; done
 	$(MAKE) leaderboard
 

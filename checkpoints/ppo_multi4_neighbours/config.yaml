@@ -86,7 +86,7 @@ scenario:
     heading_deg: 0.0
 train:
   algorithm: ppo
-  learning_rate: 5.0e-05
+  learning_rate: 2.5e-05
   n_steps: 512
   batch_size: 512
   n_epochs: 5
@@ -110,7 +110,7 @@ seed: 0
 n_envs: 8
 n_procs: 1
 log_every: 262144
-init: checkpoints/ppo_multi4_neighbours/stage2
+init: checkpoints/ppo_multi4_neighbours/stage3
 robots: 4
 obstacles: null
 obstacle_speed: null
