@@ -49,8 +49,9 @@ WATCHER = "sur-sweep-watcher"
 """Name of the thread that ends a worker whose sweep has died."""
 
 JOBS_PER_WORKER = 2
-"""Jobs per worker that ``chunk=auto`` makes at least: a worker that ends one finds another
-waiting until near the end, so that none idles long while the last jobs run."""
+"""Jobs per worker that ``chunk=auto`` makes at most: a worker that ends one finds another
+waiting until near the end, so that none idles long while the last jobs run. Fewer when fewer
+share the work out evenly, as every job costs about half a second of composing and starting."""
 
 
 def run_one(cfg: DictConfig) -> None:
@@ -139,9 +140,11 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
 
 
 def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
-    """Seeds per job for ``chunk=auto``: ``JOBS_PER_WORKER`` jobs per worker (``pool.workers``),
-    each condition's seeds split alike; None (one job per condition) when the grid has that
-    many conditions, one worker, a swept ``seeds=`` or a sweeper other than Hydra's basic one."""
+    """Seeds per job for ``chunk=auto``: each condition's seeds split alike, into the fewest
+    parts that give every worker (``pool.workers``) the same number of jobs, and no more than
+    make about ``JOBS_PER_WORKER`` jobs per worker; None (one job per condition) when the grid
+    has that many conditions, one worker, a swept ``seeds=`` or a sweeper other than Hydra's
+    basic one."""
     workers = pool.workers(master)
     basic = master.hydra.runtime.choices.get("hydra/sweeper") == "basic"
     if workers <= 1 or not basic or master.hydra.mode != RunMode.MULTIRUN:
@@ -149,7 +152,8 @@ def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
     jobs = preflight.grid(OmegaConf.to_container(master.hydra.sweeper.params or {}), overrides)
     if jobs is None or len({o for j in jobs for o in j if o.startswith("seeds=")}) > 1:
         return None
-    parts = math.ceil(JOBS_PER_WORKER * workers / len(jobs))
+    even = workers // math.gcd(len(jobs), workers)
+    parts = min(even, math.ceil(JOBS_PER_WORKER * workers / len(jobs)))
     return math.ceil(job.COUNT.check(master.seeds, "seeds") / parts) if parts > 1 else None
 
 

@@ -189,7 +189,7 @@ def test_a_killed_worker_stops_the_sweep_with_one_line_and_the_resume_command(tm
     assert "Traceback" not in done.stderr
     line = done.stderr.strip().splitlines()[-1]
     assert line.startswith("error: a worker process (pid ") and "killed by SIGKILL" in line
-    assert " of 4 jobs finished in " in line  # 2 conditions, each in 2 chunks (chunk=auto)
+    assert " of 2 jobs finished in " in line  # 2 conditions on 2 workers: a job each
     assert "resume with: python -m experiments.sweep" in line
 
 
@@ -269,16 +269,15 @@ def chunked(*argv: str) -> list[str]:
 @pytest.mark.parametrize(
     ("argv", "added"),
     [
-        (["agent=fuzzy", "obstacles=30"], ["chunk=8", "part=0,1,2,3"]),  # 1 job -> 4
-        (["obstacles=20,30"], []),  # 4 conditions: enough jobs already
+        (["agent=fuzzy", "obstacles=30"], ["chunk=15", "part=0,1"]),  # 1 job -> 2
+        (["obstacles=30"], []),  # 2 conditions: one job per worker already
+        (["agent=fuzzy,basic,apf", "obstacles=30"], ["chunk=15", "part=0,1"]),  # 3 -> 6 jobs
+        (["obstacles=20,30"], []),  # 4 conditions
         (["obstacles=10,20,30,40"], []),  # 8 conditions
-        (
-            ["agent=fuzzy", "obstacles=30", "seeds=5"],
-            ["chunk=2", "part=0,1,2"],
-        ),  # no job of no seed
+        (["agent=fuzzy", "obstacles=30", "seeds=1"], ["chunk=1"]),  # no job of no seed
         (["obstacles=30", "seeds=10,20"], []),  # a swept seeds=: one job per condition
         (["obstacles=30", "chunk=null"], []),
-        (["obstacles=30", "chunk=auto"], ["chunk=15", "part=0,1"]),
+        (["agent=fuzzy", "obstacles=30", "chunk=auto"], ["chunk=15", "part=0,1"]),
         (["obstacles=30", "chunk=12"], ["part=0,1,2"]),
     ],
 )
@@ -287,6 +286,20 @@ def test_auto_chunks_give_every_worker_jobs_to_the_end(argv, added):
     alone = added if "chunk=12" in argv else []  # one worker: chunks only when asked for
     assert chunked(*argv, "hydra.launcher.n_jobs=1") == alone
     assert chunked(*argv, "hydra/launcher=basic") == alone
+
+
+@pytest.mark.parametrize(
+    ("argv", "added"),
+    [
+        (["agent=fuzzy", "obstacles=30"], ["chunk=8", "part=0,1,2,3"]),  # 1 job -> 4
+        (["obstacles=30"], ["chunk=15", "part=0,1"]),  # 2 conditions -> 4 jobs
+        (["agent=fuzzy,basic,apf", "obstacles=30"], ["chunk=10", "part=0,1,2"]),  # 9 jobs
+        (["agent=fuzzy", "obstacles=30", "seeds=5"], ["chunk=2", "part=0,1,2"]),  # not 4 parts
+        (["agent=fuzzy,basic,apf,random,orca", "obstacles=30"], ["chunk=15", "part=0,1"]),
+    ],
+)
+def test_auto_chunks_share_out_evenly_with_at_most_about_two_jobs_a_worker(argv, added):
+    assert chunked(*argv, "hydra.launcher.n_jobs=4") == added
 
 
 def test_a_resumed_sweep_keeps_its_chunks_whatever_the_workers_now(tmp_path):
