@@ -51,7 +51,7 @@ WATCHER = "sur-sweep-watcher"
 JOBS_PER_WORKER = 2
 """Jobs per worker that ``chunk=auto`` makes at most: a worker that ends one finds another
 waiting until near the end, so that none idles long while the last jobs run. Fewer when fewer
-share the work out evenly, as every job costs about half a second of composing and starting."""
+share the work out evenly, as every job costs about 0.6 s of CPU to compose and start."""
 
 
 def run_one(cfg: DictConfig) -> None:
