@@ -52,15 +52,15 @@ lint: $(DEV_STAMP)
 
 bench: $(DEV_STAMP)
 	$(PY) -m pip install --quiet -e ".[dev,bench]"
-	$(PY) benchmarks/world_step.py
-	$(PY) benchmarks/against_revision.py
-	$(PY) benchmarks/env_step.py
-	$(PY) benchmarks/sweep_workers.py
-	$(PY) benchmarks/sweep_overhead.py
-	$(PY) benchmarks/compile_times.py
-	$(PY) benchmarks/agents.py
-	$(PY) benchmarks/fuzzy_speed.py
-	$(PY) benchmarks/train_step.py
+	$(PY) -m benchmarks.world_step
+	$(PY) -m benchmarks.against_revision
+	$(PY) -m benchmarks.env_step
+	$(PY) -m benchmarks.sweep_workers
+	$(PY) -m benchmarks.sweep_overhead
+	$(PY) -m benchmarks.compile_times
+	$(PY) -m benchmarks.controllers
+	$(PY) -m benchmarks.fuzzy_speed
+	$(PY) -m benchmarks.train_step
 
 # The tables and figures the README and the docs show, regenerated from real runs.
 FIGURES := docs/figures

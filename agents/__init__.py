@@ -11,7 +11,8 @@ from __future__ import annotations
 from typing import Any
 
 from agents.base import Controller, act_all
-from sandbox.params import ConfigError, load_yaml
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError
 
 
 def config(name: str, **params: Any) -> dict[str, Any]:

@@ -15,7 +15,8 @@ import numpy as np
 
 from agents.guidance import CRUISE, GuidanceController
 from sandbox import contract
-from sandbox.params import Rule, checked, sonar_from
+from sandbox.config.rules import Rule, checked
+from sandbox.params import sonar_from
 
 RULES = {
     "attraction": Rule(ge=0, le=1e6),

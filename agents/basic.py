@@ -29,7 +29,7 @@ import numpy as np
 
 from agents.guidance import CRUISE, GuidanceController, safety_distances_m
 from sandbox import contract
-from sandbox.params import ConfigError, Rule, checked
+from sandbox.config.rules import ConfigError, Rule, checked
 
 AVOID_REFERENCES = ("heading", "target")
 

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 META, WEIGHTS, NORMALIZATION = "checkpoint.json", "policy.pt", "normalization.npz"
 FILES = (META, WEIGHTS, NORMALIZATION)

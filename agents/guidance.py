@@ -10,8 +10,9 @@ import numpy as np
 from agents.base import Controller
 from agents.pilot import Pilot
 from sandbox import contract
-from sandbox.params import Rule, checked, robot_from, sonar_from
-from sandbox.sonar import require_four_beams
+from sandbox.config.rules import Rule, checked
+from sandbox.params import robot_from, sonar_from
+from sandbox.sensing.sonar import require_four_beams
 
 CRUISE = Rule(gt=0, le=1, unit="of top speed")
 """A controller's cruise speed: a fraction of the robot's top speed."""

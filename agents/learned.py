@@ -28,8 +28,9 @@ from agents import checkpoint as checkpoint_format
 from agents.base import Controller
 from agents.torch_threads import set_torch_threads
 from sandbox import contract
-from sandbox.params import ConfigError, robot_from, sonar_from
-from sandbox.sonar import require_four_beams
+from sandbox.config.rules import ConfigError
+from sandbox.params import robot_from, sonar_from
+from sandbox.sensing.sonar import require_four_beams
 
 
 @functools.lru_cache(maxsize=8)

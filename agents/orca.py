@@ -25,7 +25,8 @@ from typing import Any
 import numpy as np
 
 from agents.guidance import CRUISE, GuidanceController
-from sandbox.params import ConfigError, Rule, checked, sonar_from
+from sandbox.config.rules import ConfigError, Rule, checked
+from sandbox.params import sonar_from
 
 RULES = {
     "time_horizon_s": Rule(gt=0, le=1000, unit="s"),

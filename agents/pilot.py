@@ -17,7 +17,8 @@ import numpy as np
 from numba import njit
 
 from sandbox import contract
-from sandbox.params import RobotParams, Rule, checked
+from sandbox.config.rules import Rule, checked
+from sandbox.params import RobotParams
 
 
 class Constants(NamedTuple):

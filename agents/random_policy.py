@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from agents.base import Controller
-from sandbox.params import Rule
+from sandbox.config.rules import Rule
 
 
 class RandomController(Controller):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 
-from sandbox.params import Rule
+from sandbox.config.rules import Rule
 
 THREADS = Rule(int, ge=1, optional=True, unit="threads")
 

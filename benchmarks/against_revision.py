@@ -1,6 +1,6 @@
 """World steps of this checkout against an earlier revision's: the same world, the same run.
 
-``python benchmarks/against_revision.py REV`` extracts revision REV (``git archive``) into a
+``python -m benchmarks.against_revision REV`` extracts revision REV (``git archive``) into a
 temporary folder and starts a child process that imports that revision's ``sandbox``; both sides
 build the benchmark world of ``world_step.py`` and step it in alternating rounds, so that they
 see the same load on the machine. Before timing, both step a copy of the world for 100 control
@@ -22,16 +22,16 @@ import sys
 import tempfile
 from pathlib import Path
 
-HERE = Path(__file__).resolve()
+ROOT = Path(__file__).resolve().parents[1]
 CHECK_STEPS = 100
 
 
 def fingerprint(n_robots: int, n_obstacles: int) -> str:
     """Hash of the robots' states after ``CHECK_STEPS`` control periods of a fresh world."""
-    from world_step import build, stepper
+    from benchmarks.world_step import build, stepper
 
-    world = build(n_robots, n_obstacles, forcing=None)
-    step = stepper(world)
+    world, rig = build(n_robots, n_obstacles, forcing=None)
+    step = stepper(world, rig)
     for _ in range(CHECK_STEPS):
         step()
     return hashlib.sha256(world.robot_states.tobytes()).hexdigest()[:16]
@@ -39,9 +39,8 @@ def fingerprint(n_robots: int, n_obstacles: int) -> str:
 
 def serve() -> None:
     """The child's loop: one command per line on stdin, one answer per line on stdout."""
-    from world_step import build, rate, stepper
-
     import sandbox
+    from benchmarks.world_step import build, rate, stepper
 
     print(sandbox.__file__, flush=True)
     step = None
@@ -50,7 +49,7 @@ def serve() -> None:
         if command == "world":
             n, m = int(args[0]), int(args[1])
             print(fingerprint(n, m), flush=True)
-            step = stepper(build(n, m, forcing=None))
+            step = stepper(*build(n, m, forcing=None))
         elif command == "round":
             print(rate(step, float(args[0])), flush=True)
 
@@ -59,7 +58,7 @@ class Revision:
     """A child process that runs the benchmark on revision ``rev``'s sandbox."""
 
     def __init__(self, rev: str, folder: Path):
-        archive = subprocess.run(["git", "archive", rev], capture_output=True)
+        archive = subprocess.run(["git", "archive", rev, "sandbox", "conf"], capture_output=True)
         if archive.returncode:
             why = archive.stderr.decode().strip().splitlines()[-1:] or ["git failed"]
             raise SystemExit(
@@ -67,9 +66,12 @@ class Revision:
                 "needs `git fetch --unshallow`"
             )
         subprocess.run(["tar", "-x", "-C", str(folder)], input=archive.stdout, check=True)
-        env = {**os.environ, "PYTHONPATH": str(folder)}
+        # The child starts in the revision's folder, so that its sandbox and conf come first;
+        # this checkout's benchmarks follow on the path.
+        env = {**os.environ, "PYTHONPATH": str(ROOT)}
         self.child = subprocess.Popen(
-            [sys.executable, str(HERE), "--serve"],
+            [sys.executable, "-m", "benchmarks.against_revision", "--serve"],
+            cwd=folder,
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             text=True,
@@ -104,7 +106,7 @@ def main() -> None:
     args = parser.parse_args()
     if args.serve:
         return serve()
-    from world_step import build, rate, stepper
+    from benchmarks.world_step import build, rate, stepper
 
     with tempfile.TemporaryDirectory() as folder:
         old = Revision(args.rev, Path(folder))
@@ -115,7 +117,7 @@ def main() -> None:
         for n in args.robots:
             for m in args.obstacles:
                 same = old.ask(f"world {n} {m}") == fingerprint(n, m)
-                step = stepper(build(n, m))
+                step = stepper(*build(n, m))
                 this, then = [], []
                 for _ in range(args.rounds):
                     this.append(rate(step, args.seconds))

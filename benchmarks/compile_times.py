@@ -7,23 +7,16 @@ controllers'), and prints, per compiled function, the time numba spent compiling
 (its callees' compiles subtracted), then the total and the wall and CPU time of it all. ``make
 install`` runs the two halves in two processes at once instead (``python -m experiments.warmup``,
 which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)`` makes it start cold).
-Run: ``python benchmarks/compile_times.py``.
+Run: ``python -m benchmarks.compile_times``.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
-import sys
 import tempfile
 import time
 from collections import defaultdict
-from pathlib import Path
-
-# This file's folder, first on the path when run as a script, would shadow the ``agents``
-# package with benchmarks/agents.py: import from the repo root instead.
-sys.path.remove(str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def main() -> None:

@@ -9,7 +9,7 @@ same thrust). Then, in the same run, the peers of the ``bench`` extra
 CPU (4 agents with 12-ray lidars and collisions, random actions) with 1 and with 64 vectorised
 envs. A peer that is missing or fails stops the run with exit status 1 and says why: a
 comparison that silently disappears is worse than none. ``--no-peers`` leaves them out on
-purpose. Run: ``python benchmarks/env_step.py``.
+purpose. Run: ``python -m benchmarks.env_step``.
 """
 
 from __future__ import annotations
@@ -19,9 +19,9 @@ import importlib
 import sys
 
 import numpy as np
-from world_step import rate  # this folder is on the path when run as a script
 
 import sandbox
+from benchmarks.world_step import rate
 
 MPE2_NAMES = ("simple_spread_v4", "simple_spread_v3")  # newest first
 VMAS_AGENTS = 4

@@ -7,7 +7,7 @@ response table (compiled and scipy lookups); and scikit-fuzzy's ``ControlSystemS
 tests' oracle. Inputs sit on the tests' lattice, where that oracle is exact, so the printed max
 difference checks that both sides computed the same thing. Times are printed, never asserted.
 
-Run: ``python benchmarks/fuzzy_speed.py``.
+Run: ``python -m benchmarks.fuzzy_speed``.
 """
 
 from __future__ import annotations
@@ -15,17 +15,13 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-import sys
 import time
 import warnings
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # for the tests' oracle
-
 from agents.fuzzy import ResponseTable, RuleBase, infer, infer_one
-from tests.test_fuzzy_inference import SIDES, K, lattice, skfuzzy_simulation
+from tests.helpers.skfuzzy_reference import SIDES, K, lattice, skfuzzy_simulation
 
 N_ROBOTS = 16
 

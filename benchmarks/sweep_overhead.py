@@ -17,7 +17,7 @@ median of the others.
   default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
   figures drawn by one and by two forked workers (``aggregate.figures``).
 
-Run: ``python benchmarks/sweep_overhead.py [--rounds 3] [--seeds 30] [--sweep agent=fuzzy
+Run: ``python -m benchmarks.sweep_overhead [--rounds 3] [--seeds 30] [--sweep agent=fuzzy
 obstacles=30 hydra.launcher.n_jobs=2]``.
 """
 
@@ -34,11 +34,6 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
-
-# This file's folder, first on the path when run as a script, would shadow the ``agents``
-# package with benchmarks/agents.py: import from the repo root instead.
-sys.path.remove(str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 SWEEP = ["obstacles=20,30", "hydra.launcher.n_jobs=2"]  # the default sweep on two workers
 

@@ -19,7 +19,7 @@ Hydra's ``Launching`` line, the wait of the worker that ends first (between the 
 ``done`` lines), the last job to the printed tables (tables and figures written), and the
 exit.
 
-Run: ``python benchmarks/sweep_workers.py [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
+Run: ``python -m benchmarks.sweep_workers [--rounds 3] [--sweep agent=fuzzy,basic,apf seeds=10]``.
 """
 
 from __future__ import annotations

@@ -7,30 +7,25 @@ VecMonitor and VecNormalize, 4 copies) trains for the same number of agent-steps
 SuperSuit (``pettingzoo_env_to_vec_env_v1``, ``concat_vec_envs_v1``), in the same run. It prints
 agent-steps/s of each, their ratio, and the share of the time the learner's own updates take;
 then the vec env's own stepping rate (random actions, no learner) in one and in two processes.
-Needs the rl and bench extras. Run: ``python benchmarks/train_step.py [agent-steps]``.
+Needs the rl and bench extras. Run: ``python -m benchmarks.train_step [agent-steps]``.
 """
 
 from __future__ import annotations
 
 import sys
 import time
-from pathlib import Path
 
 # This file's folder, first on the path when run as a script, holds an ``agents.py`` that would
 # shadow the ``agents`` package: import from the repo root instead (worker processes, which
 # import this file again, may not have it on the path).
-for _entry in [p for p in sys.path if p == str(Path(__file__).resolve().parent)]:
-    sys.path.remove(_entry)
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import numpy as np
+from hydra import compose, initialize_config_module
+from omegaconf import DictConfig
 
-import numpy as np  # noqa: E402
-from hydra import compose, initialize_config_module  # noqa: E402
-from omegaconf import DictConfig  # noqa: E402
-
-import sandbox  # noqa: E402
-from agents.torch_threads import set_torch_threads  # noqa: E402
-from experiments import cli, job  # noqa: E402
-from experiments.train import make_model  # noqa: E402
+import sandbox
+from agents.torch_threads import set_torch_threads
+from experiments import cli, job
+from experiments.train import make_model
 
 STEPS = 65536  # 8 PPO rollouts of 512 x 16 agent-steps
 

@@ -9,8 +9,9 @@ and clearance.
 
 The world: robots in the cells of a 1 m grid with random headings, at half thrust and a tenth
 of the yaw moment (so they circle, meet and touch), in a tank of at least 6 m x 5 m; the
-obstacles drawn by ``sandbox.fields.random_field`` among them (radius 4-8 cm); one mover at
-0.2 m/s. Run: ``python benchmarks/world_step.py [--robots 1 16] [--obstacles 30] [--rounds 5]``.
+obstacles drawn by ``sandbox.scenarios.obstacle_fields.random_field`` among them (radius 4-8 cm);
+one mover at 0.2 m/s. Run: ``python -m benchmarks.world_step [--robots 1 16] [--obstacles 30]
+[--rounds 5]``.
 """
 
 from __future__ import annotations
@@ -22,20 +23,28 @@ import time
 
 import numpy as np
 
-from sandbox.fields import FieldSpec, random_field
-from sandbox.motion import make_script
 from sandbox.params import robot_params, sonar_params
-from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
 
 ROBOTS = (1, 4, 16, 64, 128)
 OBSTACLES = (0, 30, 200)
 
 
-def build(
-    n_robots: int, n_obstacles: int = 30, forcing: str | None = "batched", seed: int = 0
-) -> World:
+def build(n_robots: int, n_obstacles: int = 30, forcing: str | None = "batched", seed: int = 0):
     """The benchmark world described in the module docstring, the same for every ``forcing``
-    (None: the World's own default, for a revision that predates the option)."""
+    (None: the World's own default, for a revision that predates the option), and the rig its
+    robots carry: ``(world, rig)``. A revision from before the rig (``against_revision.py``)
+    has its sonar in the world: there the rig is None."""
+    try:
+        from sandbox.physics.motion import make_script
+        from sandbox.physics.world import MoverSpec, RobotSpec, World, WorldSpec
+        from sandbox.scenarios.obstacle_fields import FieldSpec, random_field
+        from sandbox.sensing.rig import Rig
+    except ImportError:  # an earlier revision's layout
+        from sandbox.fields import FieldSpec, random_field
+        from sandbox.motion import make_script
+        from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
+
+        Rig = None
     cols = math.ceil(math.sqrt(n_robots))
     rows = math.ceil(n_robots / cols)
     bounds = (0.0, 0.0, float(max(cols, 6)), float(max(rows, 5)))
@@ -50,7 +59,9 @@ def build(
     mover = MoverSpec((0.3, 0.3), make_script("line", 0.2, heading_deg=40), 0.155)
     world = WorldSpec(bounds, robots, field, [mover])
     options = {} if forcing is None else {"forcing": forcing}
-    return World(world, robot_params(), sonar_params(), seed, **options)
+    if Rig is None:
+        return World(world, robot_params(), sonar_params(), seed, **options), None
+    return World(world, robot_params(), **options), Rig(sonar_params(), robot_params(), seed=seed)
 
 
 def rate(fn, seconds: float = 1.5) -> float:
@@ -67,17 +78,25 @@ def rate(fn, seconds: float = 1.5) -> float:
     return n / (time.process_time() - start)
 
 
-def stepper(world: World):
-    """A call that steps ``world`` one control period with the benchmark's commands."""
+def stepper(world, rig):
+    """A call that steps ``world`` one control period with the benchmark's commands, then
+    refreshes ``rig`` (the sonar and the clearances), as the env does."""
     n = len(world.bodies)
     surge = [0.5 * world.robot.max_surge_n] * n
     yaw = [0.1 * world.robot.max_yaw_nm] * n
-    return lambda: world.step(surge, yaw)
+    if rig is None:
+        return lambda: world.step(surge, yaw)
+
+    def step() -> None:
+        world.step(surge, yaw)
+        rig.refresh(world)
+
+    return step
 
 
 def compare(n_robots: int, n_obstacles: int, rounds: int, seconds: float) -> tuple[float, float]:
     """Median world steps/s of the batched and the Python forcing, in alternating rounds."""
-    steps = {mode: stepper(build(n_robots, n_obstacles, mode)) for mode in ("batched", "python")}
+    steps = {mode: stepper(*build(n_robots, n_obstacles, mode)) for mode in ("batched", "python")}
     rates: dict[str, list[float]] = {mode: [] for mode in steps}
     for _ in range(rounds):
         for mode, step in steps.items():

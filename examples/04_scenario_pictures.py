@@ -13,7 +13,7 @@ import numpy as np
 import agents
 import sandbox
 from agents.base import act_all
-from sandbox.params import config_names
+from sandbox.config.files import config_names
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else "docs/figures")
 out.mkdir(parents=True, exist_ok=True)

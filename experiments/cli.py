@@ -21,7 +21,7 @@ from hydra.errors import HydraException, MissingConfigException, OverrideParseEx
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 BAD_INPUT = 2
 """Exit status of a run stopped by bad input."""

@@ -94,7 +94,7 @@ def controller_seed(seed: int, robot: int) -> int:
 def run_episode(env, controllers: Sequence, seed: int, frames: list | None = None) -> Episode:
     """Run one episode of ``env`` with ``controllers[i]`` driving robot i.
 
-    With ``frames`` (a list, or a ``sandbox.record.Frames``) and an env made with
+    With ``frames`` (a list, or a ``sandbox.drawing.record.Frames``) and an env made with
     ``render_mode="rgb_array"``, every frame is appended to it.
     """
     obs, infos = env.reset(seed=seed)

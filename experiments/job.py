@@ -44,8 +44,8 @@ from experiments.episode import Episode, run_episode, save_episodes
 from experiments.formats import write_atomic, write_csv, write_json
 from experiments.stats import CORRECTIONS
 from experiments.tables import DEFAULT_KEYS, IDENTITY
-from sandbox.params import ConfigError, Rule
-from sandbox.scenarios import OVERRIDES
+from sandbox.config.rules import ConfigError, Rule
+from sandbox.scenarios.builders import OVERRIDES
 
 log = logging.getLogger(__name__)
 

@@ -35,7 +35,7 @@ from omegaconf import OmegaConf
 from agents import checkpoint as checkpoint_format
 from experiments import cli, formats, tables
 from experiments.rate_difference import rate_differences
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 CONFIG = Path(__file__).resolve().parents[1] / "conf" / "leaderboard.yaml"
 METRICS = ("success", "collisions", "time_s", "path_length_m")

@@ -14,7 +14,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from agents.torch_threads import THREADS
-from sandbox.params import ConfigError, Rule, build, ruled, show, validate
+from sandbox.config.rules import ConfigError, Rule, build, ruled, show, validate
 
 ALGORITHMS = ("ppo",)
 

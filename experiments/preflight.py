@@ -23,7 +23,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
 from experiments import cli, interrupts
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 CONFIG_MODULE = "conf"
 """The package holding the config tree; found wherever the project is installed."""

@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from experiments import cli, formats, stats, tables
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 
 def rate_differences(

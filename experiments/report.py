@@ -28,8 +28,10 @@ import pandas as pd
 
 from experiments import aggregate, formats, stats
 from experiments.metrics import REACHED_ONLY, trajectory_deviation_m
-from sandbox.params import ConfigError, load_yaml, robot_params, sonar_params
-from sandbox.scenarios import scenario_config
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError
+from sandbox.params import robot_params, sonar_params
+from sandbox.scenarios.builders import scenario_config
 
 ALPHA = 0.05
 """Significance level of the orderings, after Holm's adjustment."""

@@ -26,7 +26,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from experiments import aggregate, cli, job, preflight, report
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 FOLDER_KEY = "hydra.sweep.dir="
 """The override that names the reproduction's folder (to resume one); not passed to the parts."""

@@ -23,8 +23,8 @@ from omegaconf import DictConfig
 
 from experiments import aggregate, cli, formats, interrupts, job, preflight, progress, tables
 from experiments.metrics import REACHED_ONLY
-from sandbox.params import ConfigError
-from sandbox.record import Frames, check_path, save_animation
+from sandbox.config.rules import ConfigError
+from sandbox.drawing.record import Frames, check_path, save_animation
 
 log = logging.getLogger(__name__)
 

@@ -36,7 +36,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
 from experiments import aggregate, cli, interrupts, job, pool, preflight, progress
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 log = logging.getLogger(__name__)
 

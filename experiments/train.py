@@ -44,8 +44,8 @@ from agents import checkpoint as checkpoint_format
 from agents.torch_threads import set_torch_threads
 from experiments import cli, interrupts, job, preflight
 from experiments.ppo_settings import ppo_settings
-from sandbox.params import ConfigError
-from sandbox.vector import check_counts
+from sandbox.config.rules import ConfigError
+from sandbox.sb3 import check_counts
 
 log = logging.getLogger(__name__)
 

@@ -1,4 +1,11 @@
-"""SUR Sandbox: spherical underwater robots in a pymunk tank, as a PettingZoo environment."""
+"""SUR Sandbox: spherical underwater robots in a pymunk tank, as a PettingZoo environment.
+
+The package's top holds the env API: the PettingZoo env (``env``), its wrappers and views
+(``wrappers``, ``scene``), the observation contract (``contract``), the SB3 adapter (``sb3``)
+and the parameters (``params``). Below it, one room per kind: ``physics`` (the world steps the
+bodies), ``sensing`` (the sensors read it), ``scenarios`` (layouts), ``drawing`` (frames and
+animations) and ``config`` (the rules and the YAML loader).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +13,11 @@ from typing import Any
 
 from pettingzoo.utils import conversions
 
+from sandbox import moved
+from sandbox.config.rules import ConfigError
 from sandbox.env import SURParallelEnv
+
+moved.install()
 
 
 def parallel_env(**config: Any) -> SURParallelEnv:
@@ -43,7 +54,7 @@ def vec_env(n_envs: int, n_procs: int = 1, **config: Any):
     """``n_envs`` copies of ``parallel_env(**config)`` as one Stable-Baselines3 ``VecEnv``.
 
     Slot ``k * robots + i`` is robot i of copy k, so a parameter-shared policy sees every robot
-    as an agent of its own (``sandbox.vector``). Needs the ``rl`` extra.
+    as an agent of its own (``sandbox.sb3``). Needs the ``rl`` extra.
 
     Args:
         n_envs: the number of copies (worlds).
@@ -51,19 +62,19 @@ def vec_env(n_envs: int, n_procs: int = 1, **config: Any):
         **config: as for ``parallel_env``.
 
     Returns:
-        sandbox.vector.SURVecEnv: ``n_envs * robots`` slots.
+        sandbox.sb3.SURVecEnv: ``n_envs * robots`` slots.
 
     Raises:
         ConfigError: for a count that is not a whole number >= 1, ``n_procs > n_envs``, or a
             bad value of ``config``.
     """
-    from sandbox.vector import SURVecEnv
+    from sandbox.sb3 import SURVecEnv
 
     return SURVecEnv(n_envs, n_procs, **config)
 
 
 def record(env, policy, path, **kwargs):
-    """Run one episode of ``env`` and save it as an animation (``sandbox.record``).
+    """Run one episode of ``env`` and save it as an animation (``sandbox.drawing.record``).
 
     Args:
         env: an env made with ``render_mode="rgb_array"``.
@@ -75,9 +86,9 @@ def record(env, policy, path, **kwargs):
     Returns:
         pathlib.Path: the path written.
     """
-    from sandbox.record import record as _record
+    from sandbox.drawing.record import record as _record
 
     return _record(env, policy, path, **kwargs)
 
 
-__all__ = ["SURParallelEnv", "env", "parallel_env", "record", "vec_env"]
+__all__ = ["ConfigError", "SURParallelEnv", "env", "parallel_env", "record", "vec_env"]

@@ -2,10 +2,10 @@
 
 ``OBSERVATION`` declares each observation index once: its name, meaning, unit, bounds and the
 physical scale ``normalize_obs`` divides it by. The env's observation space, its clipping
-bounds, its normalisation and the observation kernel's column order (``sandbox.observe``) are
-all built from it, and a test checks the env docstring's table against it. That is the
+bounds, its normalisation and the observation kernel's column order (``sandbox.sensing.observe``)
+are all built from it, and a test checks the env docstring's table against it. That is the
 observation of the default sensors; other sensors add their own fields after index 8
-(``sandbox.sensors``). A bound or scale is a number or the name of a quantity the env knows
+(``sandbox.sensing.sensors``). A bound or scale is a number or the name of a quantity the env knows
 only once it is built (``QUANTITIES``), optionally negated with a leading ``-``.
 
 Action (float32 in [-1, 1], one row per robot): SURGE, the surge force X as a fraction of its

@@ -13,12 +13,15 @@ from gymnasium.error import ResetNeeded
 from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
-from sandbox import contract, scenarios
-from sandbox.observe import columns, observe
-from sandbox.params import ConfigError, Rule, episode_settings, robot_from, show, sonar_from
+from sandbox import contract
+from sandbox.config.rules import ConfigError, Rule, show
+from sandbox.params import episode_settings, robot_from, sonar_from
+from sandbox.physics.world import FORCING, World
+from sandbox.scenarios import builders as scenarios
 from sandbox.scene import Layout, Scene, layout, snapshot
-from sandbox.sensors import Choice, configure, observation_fields
-from sandbox.world import FORCING, World
+from sandbox.sensing.observe import columns, observe
+from sandbox.sensing.rig import Rig
+from sandbox.sensing.sensors import Choice, configure, observation_fields
 
 OUTCOME_KEYS = ("contacts", "reached", "success", "time_s")  # what a robot's episode came to
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
@@ -55,11 +58,11 @@ class SURParallelEnv(ParallelEnv):
 
     A sonar reading equal to the max range (0.8 m by default) means no echo. Velocities are
     clipped to the bounds. Ground truth (pose, clearance, contacts, ``reached``, ``success``)
-    is in ``infos``, never in the observation. Other sensors (``sensors``, ``sandbox.sensors``)
-    add their fields after index 8, in the order they are listed: ``sensors=["sonar",
-    "compass"]`` gives ``Box(float32, (11,))``, the heading's cosine and sine at 9 and 10. A
-    sonar of other than four beams reads one field per beam at the front, and the rest
-    follow them (``sandbox.sonar``). ``observation_fields`` names every index. Beyond
+    is in ``infos``, never in the observation. Other sensors (``sensors``,
+    ``sandbox.sensing.sensors``) add their fields after index 8, in the order they are listed:
+    ``sensors=["sonar", "compass"]`` gives ``Box(float32, (11,))``, the heading's cosine and sine at
+    9 and 10. A sonar of other than four beams reads one field per beam at the front, and the rest
+    follow them (``sandbox.sensing.sonar``). ``observation_fields`` names every index. Beyond
     the robots' sensors, ``scene()`` and ``layout()`` (``sandbox.scene``) are the public,
     read-only views of the state now and of the episode's fixed facts.
 
@@ -123,8 +126,8 @@ class SURParallelEnv(ParallelEnv):
     ``obstacle_speed`` (m/s), ``robots``, ``target`` and ``start`` ([x, y] m) override the
     scenario; ``robot`` and ``sonar`` are config names or dicts of overrides (a dict may name
     its base with ``name``); ``sensors``, the ``conf/sensor`` names of what the robots carry
-    (the sonar always; dicts of overrides allowed, see ``sandbox.sensors.Choice``); the episode
-    keys of ``conf/env/default.yaml``; ``render_mode`` (``"rgb_array"`` or ``"human"``) and
+    (the sonar always; dicts of overrides allowed, see ``sandbox.sensing.sensors.Choice``); the
+    episode keys of ``conf/env/default.yaml``; ``render_mode`` (``"rgb_array"`` or ``"human"``) and
     ``render_size`` (pixels).
 
     ## Example
@@ -215,10 +218,10 @@ class SURParallelEnv(ParallelEnv):
         self.sonar_params = sonar_from(sonar)
         self._mounts = configure(sensors)  # the sensors besides the sonar
         # A trial layout checks the config now and tells how many robots there are.
-        self.world = self._make_world(np.random.default_rng(0))
+        self._make_world(np.random.default_rng(0))
         self._check_layout(self.world.spec)
         # Every observation index's field (sandbox.contract.Field), in order.
-        self.observation_fields = observation_fields(self.world.sensors)
+        self.observation_fields = observation_fields(self.rig.sensors)
         n = len(self.world.bodies)
         self.possible_agents = [f"sur_{i}" for i in range(n)]
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
@@ -258,12 +261,12 @@ class SURParallelEnv(ParallelEnv):
         fields = self.observation_fields
         low, high, scale = (np.array(c, np.float64) for c in contract.bounds(quantities, fields))
         index = {field.name: k for k, field in enumerate(fields)}
-        self._columns = columns(index, [field.name for field in self.world.sonar.fields])
+        self._columns = columns(index, [field.name for field in self.rig.sonar.fields])
         self._distance_column = index["DISTANCE"]
         self._obs_shape = (len(self.possible_agents), len(fields))
         self._extra = []  # the other sensors' columns, each a slice
-        start = len(self.world.sonar.fields) + len(contract.NAVIGATION)
-        for sensor in self.world.sensors[1:]:
+        start = len(self.rig.sonar.fields) + len(contract.NAVIGATION)
+        for sensor in self.rig.sensors[1:]:
             self._extra.append(slice(start, start + len(sensor.fields)))
             start += len(sensor.fields)
         self.obs_scale = scale.astype(np.float32)  # the physical bound of each index
@@ -291,21 +294,21 @@ class SURParallelEnv(ParallelEnv):
         return gymnasium.spaces.Box(low, high, dtype=np.float32)
 
     # -- episode -----------------------------------------------------------------------------
-    def _make_world(self, rng: np.random.Generator) -> World:
+    def _make_world(self, rng: np.random.Generator) -> None:
+        """A new layout drawn from ``rng``: the world, and the rig its robots carry, read once."""
         spec = scenarios.build(self.scenario, rng, self.robot.radius_m)
         seed = int(rng.integers(2**63))
-        return World(
+        self.world = World(
             spec,
             self.robot,
-            self.sonar_params,
-            seed,
-            self.period_s,
-            self.substeps,
-            self._slop_m,
-            self._iterations,
-            self._forcing,
-            self._mounts,
+            control_period_s=self.period_s,
+            substeps=self.substeps,
+            collision_slop_m=self._slop_m,
+            solver_iterations=self._iterations,
+            forcing=self._forcing,
         )
+        self.rig = Rig(self.sonar_params, self.robot, self._mounts, seed)
+        self.rig.refresh(self.world)
 
     def _check_layout(self, spec) -> None:
         """Reject what the scenario's own checks cannot know: an arrival tolerance wider than
@@ -340,7 +343,7 @@ class SURParallelEnv(ParallelEnv):
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         self._episode = (copy.deepcopy(self.np_random), [])
-        self.world = self._make_world(self.np_random)
+        self._make_world(self.np_random)
         self.agents = list(self.possible_agents)
         self._has_reset = True
         self._targets = np.array([r.target for r in self.world.spec.robots], dtype=float)
@@ -409,13 +412,14 @@ class SURParallelEnv(ParallelEnv):
             i = self._index[agent]
             surge[i] = min(max(x, -1.0), 1.0) * xmax
             yaw[i] = min(max(n, -1.0), 1.0) * nmax
-        world = self.world
+        world, rig = self.world, self.rig
         world.step(surge, yaw)
+        rig.refresh(world)
         obs, distance = self._observe()
         new_contacts = self._count_new_contacts()
         w = self.weights
         per_step = w["time_per_s"] * self.period_s
-        touching = (world.clearance < self._slop_m).tolist()
+        touching = (rig.clearance < self._slop_m).tolist()
         shaping = w["clearance_per_s"] * self.period_s
         margin = w["clearance_margin_m"]
         timed_out = world.time_s >= self.max_time_s - 1e-9
@@ -429,7 +433,7 @@ class SURParallelEnv(ParallelEnv):
             reward += w["contact"] * touched + w["arrival"] * arrived
             reward += w["in_contact_per_s"] * self.period_s * touching[i]
             if shaping:
-                reward += shaping * max(0.0, 1.0 - float(world.clearance[i]) / margin)
+                reward += shaping * max(0.0, 1.0 - float(rig.clearance[i]) / margin)
             observations[agent] = obs[i]
             rewards[agent] = reward
             terminations[agent] = arrived or (self.terminate_on_collision and touched > 0)
@@ -457,9 +461,9 @@ class SURParallelEnv(ParallelEnv):
         world = self.world
         out = np.empty(self._obs_shape, np.float32)
         low, high = self._obs_low, self._obs_high
-        observe(world.robot_states, self._targets, world.readings, low, high, self._columns, out)
+        observe(world.robot_states, self._targets, self.rig.readings, low, high, self._columns, out)
         if self._extra:
-            for sensor, cols in zip(world.sensors[1:], self._extra, strict=True):
+            for sensor, cols in zip(self.rig.sensors[1:], self._extra, strict=True):
                 np.clip(sensor.values, low[cols], high[cols], out=out[:, cols])
         distance = out[:, self._distance_column].tolist()
         if self.normalize_obs:
@@ -473,7 +477,7 @@ class SURParallelEnv(ParallelEnv):
             "position_m": (x, y),
             "heading_rad": psi,
             "target_m": self._target_points[i],
-            "clearance_m": float(self.world.clearance[i]),
+            "clearance_m": float(self.rig.clearance[i]),
             "contacts": self._contact_counts[i],
             "reached": self._reached[i],
             "success": self._reached[i] and self._contact_counts[i] == 0,
@@ -484,7 +488,7 @@ class SURParallelEnv(ParallelEnv):
         """A read-only snapshot of every robot and moving obstacle (``sandbox.scene.Scene``):
         the privileged view, beyond any robot's own sensors."""
         active = [a in self.agents for a in self.possible_agents]
-        return snapshot(self.world, self._targets, active)
+        return snapshot(self.world, self.rig, self._targets, active)
 
     def layout(self) -> Layout:
         """What is fixed through the current episode (``sandbox.scene.Layout``): the tank, the
@@ -536,12 +540,12 @@ class SURParallelEnv(ParallelEnv):
             # Open the window before the renderer, which falls back to SDL's dummy driver.
             pygame.display.init()
             self._window = pygame.display.set_mode(self.render_size)
-        from sandbox.render import Renderer
+        from sandbox.drawing.render import Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(*self.render_size)
         done = {i for a, i in self._index.items() if a not in self.agents}
-        frame = self._renderer.frame(self.world, done=done)
+        frame = self._renderer.frame(self.world, self.rig, done=done)
         if self.render_mode == "rgb_array":
             return frame
         self._show(frame)

@@ -1,22 +1,9 @@
-"""Robot, sonar and episode parameters, read from the YAML files under ``conf/``, and the rules
-every config value must meet before anything is built from it.
+"""Robot, sonar and episode parameters, read from the YAML files under ``conf/`` and checked by
+their fields' rules (``sandbox.config``).
 
-The YAML files are the single source of every number: the dataclasses here only give the
-values names, types and allowed ranges, so the sandbox used on its own (without Hydra) and a
-Hydra run see the same defaults and the same checks. A field's ``Rule`` (its metadata) says
-what kind of value it takes and the range it must lie in; ``validate`` applies every rule of a
-dataclass when it is made, so a value of the wrong type, a NaN, an infinity or an out-of-range
-number stops with a one-line ``ConfigError`` and never reaches pymunk. numpy scalars are
-accepted wherever a Python number is.
-
-Hydra composes the tree for the entry points and hands the sandbox whole configs, taken as
-they are (``complete``); ``load_yaml`` composes one file the same way for the Python API
-(``parallel_env(scenario="front")``, ``agents.make("fuzzy")``), and a test holds the two
-equal. The rules are dataclass field metadata rather than OmegaConf structured configs on
-purpose: a structured config coerces a value before any check sees it (the string ``no``
-becomes False, ``nan`` and ``inf`` become floats, ``"3"`` becomes 3) and has no ranges, so it
-would let a mistyped switch through and could not name the value the user gave; a ``Rule``
-sees the value as composed, refuses a string where a number or a switch is meant, and names it.
+The dataclasses only give the values names, types and allowed ranges: the numbers live in
+``conf/robot``, ``conf/sonar`` and ``conf/env``. Hydra hands whole configs, taken as they are
+(``complete``); the Python API fills what it is not given from the same files.
 """
 
 from __future__ import annotations
@@ -24,213 +11,24 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping
-from importlib import resources
-from numbers import Integral, Real
-from typing import Any, TypeVar
+from typing import Any
 
-import numpy as np
-from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from sandbox.config.files import config_names, load_yaml
+from sandbox.config.rules import ConfigError, Rule, build, ruled, show, validate
 
-T = TypeVar("T")
-
-
-class ConfigError(ValueError):
-    """A user-supplied setting is out of range or unknown; the message is one line."""
-
-
-def show(value: Any) -> str:
-    """``value`` as the error messages print it: numbers in short form, strings quoted."""
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float):
-        return f"{value:g}"
-    if isinstance(value, list | tuple):
-        return f"[{', '.join(show(v) for v in value)}]"
-    return repr(value)
-
-
-@dataclasses.dataclass(frozen=True)
-class Rule:
-    """What a config value must be: a ``kind`` (float, int or bool), for numbers an interval
-    (``ge``/``gt`` below, ``le``/``lt`` above; None = unbounded, but always finite), a unit for
-    the message, ``length`` for a list of such values, ``optional`` if None is allowed."""
-
-    kind: type = float
-    ge: float | None = None
-    gt: float | None = None
-    le: float | None = None
-    lt: float | None = None
-    unit: str = ""
-    length: int | None = None
-    optional: bool = False
-
-    def describe(self) -> str:
-        """What is allowed, as the error message says it."""
-        if self.kind is bool:
-            return "true or false"
-        what = "a whole number" if self.kind is int else "a finite number"
-        low = (f"[{self.ge:g}", f">= {self.ge:g}") if self.ge is not None else None
-        low = (f"({self.gt:g}", f"> {self.gt:g}") if self.gt is not None else low
-        high = (f"{self.le:g}]", f"<= {self.le:g}") if self.le is not None else None
-        high = (f"{self.lt:g})", f"< {self.lt:g}") if self.lt is not None else high
-        if low and high:
-            what += f" in {low[0]}, {high[0]}"
-        elif low or high:
-            what += f" {(low or high)[1]}"
-        if self.unit:
-            what += f" ({self.unit})"
-        if self.length is not None:
-            what = f"a list of {self.length} values, each {what}"
-        return what + (", or null" if self.optional else "")
-
-    def check(self, value: Any, key: str) -> Any:
-        """``value`` as a plain Python value of this rule's kind, or a one-line ``ConfigError``
-        naming ``key``, the value and what is allowed."""
-        if value is None and self.optional:
-            return None
-        if self.length is not None:
-            if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
-                raise ConfigError(f"{key}={show(value)} must be {self.describe()}")
-            if len(value) != self.length:
-                raise ConfigError(f"{key}={show(list(value))} must be {self.describe()}")
-            item = dataclasses.replace(self, length=None, optional=False)
-            try:
-                return tuple(item.check(v, key) for v in value)
-            except ConfigError:
-                raise ConfigError(f"{key}={show(list(value))} must be {self.describe()}") from None
-        plain = self._plain(value)
-        if plain is None or not self._inside(plain):
-            raise ConfigError(f"{key}={show(value)} must be {self.describe()}")
-        return plain
-
-    def _plain(self, value: Any) -> Any:
-        """The value as bool, int or finite float, or None if it is not of this kind."""
-        if self.kind is bool:
-            return bool(value) if isinstance(value, bool | np.bool_) else None
-        if isinstance(value, bool | np.bool_):
-            return None
-        if self.kind is int:
-            return int(value) if isinstance(value, Integral) else None
-        if isinstance(value, Real):
-            number = float(value)
-            return number if math.isfinite(number) else None
-        return None
-
-    def _inside(self, x: Any) -> bool:
-        if self.kind is bool:
-            return True
-        return not (
-            (self.ge is not None and x < self.ge)
-            or (self.gt is not None and x <= self.gt)
-            or (self.le is not None and x > self.le)
-            or (self.lt is not None and x >= self.lt)
-        )
-
-
-def checked(rules: Mapping[str, Rule], where: str, **values: Any) -> list[Any]:
-    """Each keyword's value checked by its rule in ``rules``, in the order given; keys in the
-    messages read ``<where>.<name>`` (e.g. ``agent.cruise_speed``)."""
-    return [rules[name].check(value, f"{where}.{name}") for name, value in values.items()]
-
-
-def ruled(default: Any = dataclasses.MISSING, **rule: Any) -> Any:
-    """A dataclass field with a ``Rule`` (see ``Rule`` for the keywords)."""
-    return dataclasses.field(default=default, metadata={"rule": Rule(**rule)})
-
-
-def validate(instance: Any, where: str) -> None:
-    """Apply every field's ``Rule`` to a (frozen) dataclass instance, replacing each value with
-    its plain checked form; keys in messages read ``<where>.<field>`` (or the bare field)."""
-    for field in dataclasses.fields(instance):
-        rule = field.metadata.get("rule")
-        if rule is not None:
-            key = f"{where}.{field.name}" if where else field.name
-            object.__setattr__(instance, field.name, rule.check(getattr(instance, field.name), key))
-
-
-def config_names(group: str) -> list[str]:
-    """The names of the configs in ``conf/<group>/`` (its ``*.yaml`` files), sorted."""
-    files = (resources.files("conf") / group).iterdir()
-    return sorted(p.name[: -len(".yaml")] for p in files if p.name.endswith(".yaml"))
-
-
-def load_yaml(group: str, name: str, values: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """Return ``conf/<group>/<name>.yaml`` as a dict, composed as ``hydra.compose`` composes it
-    (``tests/test_config.py`` holds the two equal for every file of ``conf/`` this can load),
-    with ``values`` (plain values of its keys) in place before its interpolations are resolved:
-    a key that names a job's top-level key (``checkpoint: ${checkpoint}``) takes the one given.
-
-    This is the sandbox's loader for use without Hydra (``parallel_env(scenario="front")``,
-    ``agents.make("fuzzy")``); under Hydra the composed values arrive whole and no file is read
-    again. It takes the defaults-list forms the tree's plain configs use, merged in list order
-    as Hydra merges them (nested dicts key by key, lists replaced; the file's own keys last, or
-    where ``_self_`` stands): ``- base`` or ``- base/name@_here_`` (a config of the same group,
-    at this level) and ``- /other_group: name`` (that config, under the key ``other_group``).
-    A file that needs Hydra itself (an ``override`` entry, a resolver only Hydra registers, a
-    key of the whole job) raises a one-line ``ConfigError`` saying so.
-    """
-    where = f"conf/{group}/{name}.yaml"
-    node = _compose(group, name)
-    for key, value in (values or {}).items():
-        node[key] = value
-    try:
-        return OmegaConf.to_container(node, resolve=True)
-    except OmegaConfBaseException as error:
-        reason = str(error).splitlines()[0]
-        raise ConfigError(f"{where} needs Hydra to compose it ({reason})") from None
-
-
-def _compose(group: str, name: str) -> DictConfig:
-    """``conf/<group>/<name>.yaml`` with its defaults list merged in, interpolations unresolved
-    (they are resolved once, on the whole, as Hydra does)."""
-    if not isinstance(name, str):
-        raise ConfigError(f"{group}={show(name)} must be the name of a conf/{group}/*.yaml")
-    path = resources.files("conf") / group / f"{name}.yaml"
-    if not path.is_file():
-        choices = config_names(group)
-        raise ConfigError(f"{group}={name!r} is unknown; choose one of {choices}")
-    where = f"conf/{group}/{name}.yaml"
-    node = OmegaConf.create(path.read_text())
-    defaults = list(node.pop("defaults", []))
-    if "_self_" not in defaults:
-        defaults.append("_self_")
-    folder = f"{group}/{name}".rpartition("/")[0]  # what a relative entry is relative to
-    return OmegaConf.merge(
-        *(_default(entry, folder, where) if entry != "_self_" else node for entry in defaults)
-    )
-
-
-def _default(entry: Any, folder: str, where: str) -> DictConfig:
-    """One entry of the defaults list of ``where`` (a file in ``conf/<folder>``) as the config
-    it merges in (see ``load_yaml``)."""
-    if isinstance(entry, str) and not entry.startswith(("override ", "optional ", "/")):
-        base, _, package = entry.partition("@")
-        if package in ("", "_here_") and (package or "/" not in base):
-            return _compose(folder, base)
-    elif isinstance(entry, Mapping) and len(entry) == 1:
-        ((other, choice),) = entry.items()
-        if other.startswith("/") and "@" not in other and isinstance(choice, str):
-            return OmegaConf.create({other[1:]: _compose(other[1:], choice)})
-    raise ConfigError(f"{where}: defaults entry {show(entry)} needs Hydra to compose it")
-
-
-def build(cls: type[T], values: Mapping[str, Any], where: str) -> T:
-    """Make dataclass ``cls`` from ``values``, naming any unknown or missing key in a one-line
-    error; the class's own rules then check every value."""
-    fields = {f.name for f in dataclasses.fields(cls)}
-    unknown = sorted(map(str, set(values) - fields))
-    if unknown:
-        raise ConfigError(f"{where}: unknown key(s) {unknown}; allowed: {sorted(fields)}")
-    required = {
-        f.name
-        for f in dataclasses.fields(cls)
-        if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
-    }
-    missing = sorted(required - set(values))
-    if missing:
-        raise ConfigError(f"{where}: missing key(s) {missing}")
-    return cls(**values)
+__all__ = [  # config_names and ConfigError also stay importable from here, where users found them
+    "ConfigError",
+    "EpisodeSettings",
+    "RewardWeights",
+    "RobotParams",
+    "SonarParams",
+    "config_names",
+    "episode_settings",
+    "robot_from",
+    "robot_params",
+    "sonar_from",
+    "sonar_params",
+]
 
 
 @dataclasses.dataclass(frozen=True)

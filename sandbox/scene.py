@@ -16,8 +16,8 @@ import dataclasses
 
 import numpy as np
 
-from sandbox import raycast
-from sandbox.shapes import Circle
+from sandbox.physics.shapes import Circle
+from sandbox.sensing import raycast
 
 
 @dataclasses.dataclass(frozen=True)
@@ -91,8 +91,8 @@ def _read_only(view) -> None:
             value.flags.writeable = False
 
 
-def snapshot(world, targets: np.ndarray, active: np.ndarray) -> Scene:
-    """The scene of ``world`` (a ``sandbox.world.World``) now."""
+def snapshot(world, rig, targets: np.ndarray, active: np.ndarray) -> Scene:
+    """The scene of ``world`` (a ``sandbox.physics.world.World``) now."""
     movers = world.mover_states()
     n = len(world.bodies)
     return Scene(
@@ -103,7 +103,7 @@ def snapshot(world, targets: np.ndarray, active: np.ndarray) -> Scene:
         robot_radius_m=np.full(n, world.robot.radius_m),
         targets=np.array(targets, dtype=float),
         active=np.array(active, dtype=bool),
-        clearance_m=np.array(world.clearance, dtype=float),
+        clearance_m=np.array(rig.clearance, dtype=float),
         energy_j=world.energy_j.copy(),
         mover_positions=movers[:, :2].copy(),
         mover_velocities=movers[:, 2:].copy(),
@@ -123,7 +123,7 @@ def wall_gaps(poses: np.ndarray, bounds, radius_m: float) -> np.ndarray:
 
 
 def layout(world, scenario: dict, sonar) -> Layout:
-    """The layout of ``world`` (a ``sandbox.world.World``) built from the scenario config
+    """The layout of ``world`` (a ``sandbox.physics.world.World``) built from the scenario config
     ``scenario`` with the sonar ``sonar`` (``sandbox.params.SonarParams``)."""
     spec = world.spec
     circles = [(o.x, o.y, o.r) for o in spec.obstacles if isinstance(o, Circle)]

@@ -13,8 +13,10 @@ import sandbox
 from agents.base import act_all
 from agents.fuzzy import infer_one
 from sandbox import contract
-from sandbox.params import ConfigError, config_names, robot_params
-from tests.configs import SELF_CONTAINED
+from sandbox.config.files import config_names
+from sandbox.config.rules import ConfigError
+from sandbox.params import robot_params
+from tests.helpers.configs import SELF_CONTAINED
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import sandbox
-from sandbox.world import MOVER, OBSTACLE, ROBOT
+from sandbox.physics.world import MOVER, OBSTACLE, ROBOT
 
 ROOT = Path(__file__).resolve().parent.parent
 EXPERIMENTS = ROOT / "experiments"

@@ -18,9 +18,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_the_compile_time_benchmark_runs():
-    script = ROOT / "benchmarks" / "compile_times.py"
     done = subprocess.run(
-        [sys.executable, str(script), "--cached", "--top", "1"],
+        [sys.executable, "-m", "benchmarks.compile_times", "--cached", "--top", "1"],
+        cwd=ROOT,
         capture_output=True,
         text=True,
         timeout=300,

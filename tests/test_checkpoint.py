@@ -10,7 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
+from tests.helpers.commands import RunsCode
 
 torch = pytest.importorskip("torch")
 pytest.importorskip("stable_baselines3")
@@ -20,16 +21,6 @@ from agents.learned import LearnedController  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = sorted(p for p in (ROOT / "checkpoints").iterdir() if p.is_dir())
-
-
-class RunsCode:
-    """Unpickling this would run a shell command that leaves ``marker`` behind."""
-
-    def __init__(self, marker: Path):
-        self.marker = marker
-
-    def __reduce__(self):
-        return (os.system, (f"touch {self.marker}",))
 
 
 def sb3_checkpoint(folder: Path, obs_size: int = 9) -> tuple:

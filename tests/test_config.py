@@ -12,8 +12,10 @@ from omegaconf import OmegaConf
 import agents
 import sandbox
 from experiments import job
-from sandbox import params, scenarios
-from sandbox.params import ConfigError, config_names, load_yaml
+from sandbox import params
+from sandbox.config.files import config_names, load_yaml
+from sandbox.config.rules import ConfigError
+from sandbox.scenarios import builders as scenarios
 
 GROUPS = sorted(
     p.name for p in resources.files("conf").iterdir() if p.is_dir() and config_names(p.name)

@@ -4,11 +4,11 @@ import math
 
 import pytest
 
-from sandbox.motion import make_script
-from sandbox.params import robot_params, sonar_params
-from sandbox.shapes import Circle, Rect
-from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
-from tests.worlds import lone_robot
+from sandbox.params import robot_params
+from sandbox.physics.motion import make_script
+from sandbox.physics.shapes import Circle, Rect
+from sandbox.physics.world import MoverSpec, RobotSpec, WorldSpec
+from tests.helpers.worlds import lone_robot, sensed
 
 P = robot_params()
 R = P.radius_m
@@ -66,7 +66,7 @@ def test_robot_robot_contact_is_recorded_for_both():
     spec = WorldSpec(
         TANK, [RobotSpec((0.8, 1.0), 0.0, (2, 1)), RobotSpec((1.7, 1.0), math.pi, (0, 1))]
     )
-    world = World(spec, P, sonar_params(), seed=0)
+    world = sensed(spec, P)
     for _ in range(60):
         world.step([P.max_surge_n] * 2, [0.0, 0.0])
     assert sorted((c.robot, c.other, c.other_index) for c in world.contacts) == [
@@ -93,10 +93,10 @@ def test_a_ctrl_c_during_a_contact_callback_is_raised_when_the_step_ends(capfd):
             raise KeyboardInterrupt
 
     world = lone_robot(bounds=TANK, start=(2.2, 1.0))
-    world.contacts = Interrupting()
+    world.world.contacts = Interrupting()
     with pytest.raises(KeyboardInterrupt):
         for _ in range(100):  # into the wall, 0.145 m away
             world.step([P.max_surge_n], [0.0])
     assert "Exception ignored" not in capfd.readouterr().err
-    world.contacts = []
+    world.world.contacts = []
     world.step([0.0], [0.0])  # the interrupt is not raised twice

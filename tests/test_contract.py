@@ -12,7 +12,7 @@ import pytest
 import sandbox
 from sandbox import contract
 from sandbox.env import SPEED_BOUND_M_S, YAW_RATE_BOUND_RAD_S, SURParallelEnv
-from sandbox.observe import COLUMNS, KERNEL_FIELDS
+from sandbox.sensing.observe import COLUMNS, KERNEL_FIELDS
 
 LABELS = {
     "max_range": "max range",

@@ -16,7 +16,7 @@ import pytest
 from gymnasium.error import ResetNeeded
 
 import sandbox
-from sandbox.params import load_yaml
+from sandbox.config.files import load_yaml
 
 MULTI = {"scenario": "multi", "robots": 4, "max_time_s": 20.0}
 COPIERS = {
@@ -70,7 +70,7 @@ def test_a_copy_made_mid_episode_stands_where_the_original_stands(copier):
     assert twin.agents == original.agents == ["sur_1"]
     assert twin.world.time_s == original.world.time_s > 0
     np.testing.assert_array_equal(twin.state(), original.state())
-    np.testing.assert_array_equal(twin.world.readings, original.world.readings)
+    np.testing.assert_array_equal(twin.rig.readings, original.rig.readings)
     run_alongside(original, twin, 30, start=k)
     assert_same_step(original.reset(seed=5), twin.reset(seed=5))  # and the next seeded episode
 

@@ -2,10 +2,11 @@
 
 import numpy as np
 
-from sandbox.fields import FieldSpec, random_field
-from sandbox.motion import make_script
-from sandbox.params import robot_params, sonar_params
-from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
+from sandbox.params import sonar_params
+from sandbox.physics.motion import make_script
+from sandbox.physics.world import MoverSpec, RobotSpec, WorldSpec
+from sandbox.scenarios.obstacle_fields import FieldSpec, random_field
+from tests.helpers.worlds import sensed
 
 TANK = (0.0, 0.0, 2.5, 2.0)
 
@@ -20,10 +21,9 @@ def run(seed: int) -> tuple[np.ndarray, np.ndarray]:
         0.155,
     )
     mover = MoverSpec((1.2, 1.7), make_script("line", 0.2, heading_deg=-60), 0.155)
-    world = World(
+    world = sensed(
         WorldSpec(TANK, robots, field, [mover]),
-        robot_params(),
-        sonar_params(noise_std_m=0.01, dropout_prob=0.1),
+        sonar=sonar_params(noise_std_m=0.01, dropout_prob=0.1),
         seed=seed,
     )
     poses, readings = [], []

@@ -8,8 +8,8 @@ from gymnasium.error import ResetNeeded
 
 import sandbox
 from sandbox import contract
-from sandbox.fields import is_solvable
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
+from sandbox.scenarios.obstacle_fields import is_solvable
 
 
 def test_observation_follows_the_documented_layout():
@@ -18,7 +18,7 @@ def test_observation_follows_the_documented_layout():
     o = obs["sur_0"]
     world = env.world
     x, y, psi = world.poses[0]
-    np.testing.assert_allclose(o[contract.SONAR], world.readings[0], atol=1e-6)
+    np.testing.assert_allclose(o[contract.SONAR], env.rig.readings[0], atol=1e-6)
     bearing = math.atan2(1.5 - y, 1.5 - x) - psi
     assert o[contract.ALPHA] == pytest.approx(math.remainder(bearing, 2 * math.pi), abs=1e-6)
     assert o[contract.DISTANCE] == pytest.approx(math.hypot(1.5 - x, 1.5 - y), abs=1e-6)

@@ -16,7 +16,8 @@ from pettingzoo.test import (
 from pettingzoo.test.state_test import state_test
 
 import sandbox
-from sandbox.params import config_names
+from sandbox.config.files import config_names
+from tests.helpers.worlds import arrival_step
 
 CASES = [{"scenario": name} for name in config_names("scenario")] + [
     {"scenario": "multi", "robots": 1},  # the multi-robot layout with a single robot
@@ -116,17 +117,6 @@ def test_the_fixed_agents_wrapper_passes_the_parallel_api_test(every_slot):
 
     env = FixedAgents(sandbox.parallel_env(scenario="front_agents"), every_slot=every_slot)
     parallel_api_test(env, num_cycles=300)
-
-
-def arrival_step(**config) -> int:
-    """The step on which front_agents' master robot (its target 0.3 m ahead) arrives."""
-    env = sandbox.parallel_env(scenario="front_agents", target=[0.3, 0.95], **config)
-    env.reset(seed=0)
-    steps = 0
-    while "sur_0" in env.agents:
-        env.step({a: [0.5, 0.0] for a in env.agents})
-        steps += 1
-    return steps
 
 
 def test_an_arrival_on_the_time_limits_step_is_truncated_too_so_every_robot_ends_alike():

@@ -21,10 +21,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 from omegaconf import OmegaConf
-from test_sweep import sweep as entry
 
 from experiments import aggregate, cli, formats, job, preflight, progress, sweep
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
+from tests.helpers.commands import sweep as entry
 
 cli.register_resolvers()
 

@@ -14,7 +14,8 @@ import pytest
 from gymnasium.error import ResetNeeded
 
 import sandbox
-from sandbox.params import ConfigError, load_yaml
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError
 
 NAN, INF = float("nan"), float("inf")
 

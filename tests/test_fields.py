@@ -6,9 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from sandbox.fields import FieldSpec, LayoutError, free_space, is_solvable, random_field
-from sandbox.params import ConfigError
-from sandbox.shapes import Circle, Rect
+from sandbox.config.rules import ConfigError
+from sandbox.physics.shapes import Circle, Rect
+from sandbox.scenarios.obstacle_fields import (
+    FieldSpec,
+    LayoutError,
+    free_space,
+    is_solvable,
+    random_field,
+)
 
 R = 0.155
 TANK = (0.0, 0.0, 2.5, 2.0)

@@ -11,9 +11,10 @@ import pymunk
 import pytest
 
 from benchmarks.world_step import build
-from sandbox import bodies, hydro
-from sandbox.bodies import BodyStates
 from sandbox.params import robot_params
+from sandbox.physics import bodies, hydro
+from sandbox.physics.bodies import BodyStates
+from tests.helpers.worlds import Sensed
 
 needs_batch = pytest.mark.skipif(
     not bodies.AVAILABLE, reason=f"pymunk {pymunk.version} has no pymunk.batch.get_body_layout"
@@ -61,7 +62,7 @@ def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
 def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacles):
     # Robots that circle among obstacles and touch each other: contacts act on top of the
     # forcing, so any difference in one bit would grow over the 200 steps.
-    worlds = [build(n_robots, n_obstacles, forcing) for forcing in ("batched", "python")]
+    worlds = [Sensed(*build(n_robots, n_obstacles, forcing)) for forcing in ("batched", "python")]
     rng = np.random.default_rng(1)
     robot = worlds[0].robot
     for _ in range(200):
@@ -79,13 +80,13 @@ def test_batched_world_follows_the_python_world_bit_for_bit(n_robots, n_obstacle
 
 
 def test_batched_is_the_default_and_bad_values_are_refused():
-    assert build(1, 0).forcing == ("batched" if bodies.AVAILABLE else "python")
+    assert build(1, 0)[0].forcing == ("batched" if bodies.AVAILABLE else "python")
     with pytest.raises(ValueError, match="forcing='auto' must be one of"):
         build(1, 0, forcing="auto")
 
 
 def test_a_wrong_number_of_commands_is_refused():
-    world = build(4, 0)
+    world = Sensed(*build(4, 0))
     with pytest.raises(ValueError, match="need 4 surge and yaw commands"):
         world.step([0.1] * 3, [0.0] * 3)
 
@@ -187,7 +188,7 @@ def test_batched_forcing_runs_on_the_pymunk_versions_it_was_checked_with():
 @pytest.mark.skipif(bodies.AVAILABLE, reason="this pymunk has pymunk.batch.get_body_layout")
 def test_without_the_batch_api_batched_forcing_falls_back_to_the_python_path():
     with pytest.warns(UserWarning, match="runs the Python path"):
-        world = build(4, 30)
+        world = Sensed(*build(4, 30))
     assert world.forcing == "python"
     world.step([0.1] * 4, [0.0] * 4)
     assert world.time_s > 0
@@ -195,7 +196,7 @@ def test_without_the_batch_api_batched_forcing_falls_back_to_the_python_path():
 
 def test_env_forcing_is_selectable_and_gives_the_same_episode():
     import sandbox
-    from sandbox.params import ConfigError
+    from sandbox.config.rules import ConfigError
 
     runs = []
     for forcing in ("batched", "python"):

@@ -7,10 +7,10 @@ import sys
 import numpy as np
 import pytest
 
-from sandbox import bodies
 from sandbox.params import robot_params
-from tests import worlds
-from tests.worlds import lone_robot
+from sandbox.physics import bodies
+from tests.helpers import worlds
+from tests.helpers.worlds import lone_robot
 
 
 @pytest.fixture(autouse=True, params=["batched", "python"])

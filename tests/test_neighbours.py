@@ -1,4 +1,4 @@
-"""The neighbour tracker (``sandbox.neighbours``): the nearest robots and movers in the body
+"""The neighbour tracker (``sandbox.sensing.neighbours``): the nearest robots and movers in the body
 frame, nearest first, empty slots zero, after index 8, leaving indices 0-8 as they were."""
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import agents
 import sandbox
 from experiments.episode import run_episode
 from sandbox import contract
-from sandbox.neighbours import track
+from sandbox.sensing.neighbours import track
 
 TRACKED = ["sonar", "neighbours"]
 ACTIONS = np.array([[1.0, 0.2], [0.6, -0.4], [1.0, 0.0], [0.3, 1.0]], np.float32)

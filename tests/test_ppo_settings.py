@@ -9,7 +9,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from experiments.ppo_settings import ppo_settings
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 PPO_YAML = OmegaConf.load(Path(__file__).resolve().parents[1] / "conf" / "train" / "ppo.yaml")
 

@@ -15,7 +15,8 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import sandbox
-from sandbox.params import ConfigError, load_yaml
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError
 
 VALUES = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),

@@ -78,7 +78,7 @@ def test_the_command_prints_the_table_or_one_line_for_bad_input(args, message, t
 
 def test_a_folder_without_episodes_or_with_the_reference_alone_is_refused(tmp_path):
     from experiments.rate_difference import read_episodes
-    from sandbox.params import ConfigError
+    from sandbox.config.rules import ConfigError
 
     with pytest.raises(ConfigError, match=r"holds no episodes\.csv"):
         read_episodes(tmp_path, "fuzzy", "success")

@@ -12,8 +12,10 @@ import agents
 import sandbox
 from agents.fuzzy import infer_one
 from sandbox import contract
-from sandbox.params import ConfigError, load_yaml, robot_params
-from sandbox.scenarios import build, scenario_config
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError
+from sandbox.params import robot_params
+from sandbox.scenarios.builders import build, scenario_config
 
 
 def observation(l1=0.8, l2=0.8, r1=0.8, r2=0.8, alpha=0.0, distance=2.0, u=0.0, r=0.0):

@@ -7,7 +7,8 @@ from __future__ import annotations
 import math
 
 import pytest
-from recipes import QUICK, example
+
+from tests.helpers.recipes import QUICK, example
 
 pytest.importorskip("agilerl")
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 import math
 
 import pytest
-from recipes import QUICK, example
+
+from tests.helpers.recipes import QUICK, example
 
 pytest.importorskip("stable_baselines3")
 pytest.importorskip("supersuit")

@@ -8,13 +8,14 @@ import imageio.v3 as iio
 import numpy as np
 import pytest
 
-from sandbox import render
-from sandbox.motion import make_script
-from sandbox.params import robot_params, sonar_params
-from sandbox.record import record, save_animation
-from sandbox.render import Renderer
-from sandbox.shapes import Circle, Rect
-from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
+from sandbox.drawing import render
+from sandbox.drawing.record import record, save_animation
+from sandbox.drawing.render import Renderer
+from sandbox.params import robot_params
+from sandbox.physics.motion import make_script
+from sandbox.physics.shapes import Circle, Rect
+from sandbox.physics.world import MoverSpec, RobotSpec, WorldSpec
+from tests.helpers.worlds import Sensed, sensed
 
 W, H = 640, 512
 
@@ -24,17 +25,21 @@ ONE_ROBOT = (RobotSpec((0.5, 1.0), 0.0, (2.0, 1.0)),)
 MOVER = MoverSpec((2.2, 0.5), make_script("line", 0.2, heading_deg=180), 0.155)
 
 
-def tank(robots=ONE_ROBOT, obstacles=(PILLAR, BOX), movers=(MOVER,)) -> World:
+def tank(robots=ONE_ROBOT, obstacles=(PILLAR, BOX), movers=(MOVER,)) -> Sensed:
     """A 2.5 x 2 m tank, by default with one robot, a pillar, a tilted box and a mover."""
-    spec = WorldSpec((0, 0, 2.5, 2.0), robots, obstacles, movers)
-    return World(spec, robot_params(), sonar_params(), seed=0)
+    return sensed(WorldSpec((0, 0, 2.5, 2.0), robots, obstacles, movers))
+
+
+def draw(renderer: Renderer, world: Sensed, **options) -> np.ndarray:
+    """``renderer``'s frame of ``world`` and its robots' sonar."""
+    return renderer.frame(world.world, world.rig, **options)
 
 
 def colour_mask(frame: np.ndarray, colour) -> np.ndarray:
     return np.all(frame == np.array(colour, dtype=np.uint8), axis=-1)
 
 
-def to_screen(frame: np.ndarray, world: World):
+def to_screen(frame: np.ndarray, world: Sensed):
     """Where world points fall in ``frame``, found from the drawn walls, and pixels per metre."""
     rows, cols = np.nonzero(colour_mask(frame, render.WALL))
     left, right = cols.min() + render.WALL_PX, cols.max() + 1 - render.WALL_PX
@@ -50,20 +55,20 @@ def to_screen(frame: np.ndarray, world: World):
 
 
 def test_frame_has_the_configured_size_and_dtype():
-    frame = Renderer(width_px=320, height_px=200).frame(tank())
+    frame = draw(Renderer(width_px=320, height_px=200), tank())
     assert frame.shape == (200, 320, 3)
     assert frame.dtype == np.uint8
 
 
 def test_frame_shows_water_walls_obstacles_and_robot():
-    frame = Renderer(W, H).frame(tank())
+    frame = draw(Renderer(W, H), tank())
     assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 20
     for colour in (render.WATER, render.WALL, render.OBSTACLE, render.MOVER, render.PALETTE[0]):
         assert colour_mask(frame, colour).sum() > 50, colour
 
 
 def test_tank_keeps_its_aspect_ratio_in_a_wide_frame():
-    frame = Renderer(width_px=800, height_px=300).frame(tank())
+    frame = draw(Renderer(width_px=800, height_px=300), tank())
     rows, cols = np.nonzero(colour_mask(frame, render.WALL))
     width, height = cols.max() - cols.min(), rows.max() - rows.min()
     assert width / height == pytest.approx(2.5 / 2.0, rel=0.03)
@@ -72,12 +77,12 @@ def test_tank_keeps_its_aspect_ratio_in_a_wide_frame():
 def test_frame_changes_only_near_the_robot_when_it_moves():
     world = tank(obstacles=(), movers=())
     renderer = Renderer(W, H)
-    before = renderer.frame(world)
+    before = draw(renderer, world)
     px, scale = to_screen(before, world)
     old = px(world.poses[0])
     for _ in range(30):
         world.step([robot_params().max_surge_n], [0.0])
-    after = renderer.frame(world, caption="")
+    after = draw(renderer, world, caption="")
     new = px(world.poses[0])
     assert np.linalg.norm(new - old) > 10  # it moved visibly
     changed = np.any(before != after, axis=-1)
@@ -95,7 +100,7 @@ def test_frame_changes_only_near_the_robot_when_it_moves():
 
 def test_world_y_points_up_on_the_screen():
     world = tank(robots=[RobotSpec((0.4, 1.6), 0.0, (2.0, 0.4))], obstacles=(), movers=())
-    frame = Renderer(W, H).frame(world)
+    frame = draw(Renderer(W, H), world)
     px, _ = to_screen(frame, world)
     x, y = np.round(px((0.4, 1.6 + 0.05))).astype(int)  # above the centre, off the heading line
     assert y < H / 2
@@ -109,7 +114,7 @@ def test_beam_with_an_echo_is_drawn_in_the_echo_colour():
     clear = tank(obstacles=(), movers=())
     assert near_pillar.readings[0, 0] < near_pillar.sonar.params.max_range_m
     assert np.all(clear.readings[0] == clear.sonar.params.max_range_m)
-    echo, quiet = Renderer(W, H).frame(near_pillar), Renderer(W, H).frame(clear)
+    echo, quiet = draw(Renderer(W, H), near_pillar), draw(Renderer(W, H), clear)
     assert colour_mask(echo, render.BEAM_ECHO).sum() > 20
     assert colour_mask(quiet, render.BEAM_ECHO).sum() == 0
     assert colour_mask(quiet, render.BEAM_IDLE).sum() > 20
@@ -117,7 +122,7 @@ def test_beam_with_an_echo_is_drawn_in_the_echo_colour():
 
 def test_finished_robots_are_drawn_faded():
     world = tank()
-    frame = Renderer(W, H).frame(world, done={0})
+    frame = draw(Renderer(W, H), world, done={0})
     assert colour_mask(frame, render.PALETTE[0]).sum() == 0
     assert colour_mask(frame, render.faded(render.PALETTE[0])).sum() > 50
 
@@ -128,7 +133,7 @@ def test_twenty_robots_get_twenty_distinct_colours():
     robots = [
         RobotSpec((0.3 + 0.45 * (i % 5), 0.3 + 0.45 * (i // 5)), 0.0, (1.2, 1.0)) for i in range(20)
     ]
-    frame = Renderer(W, H).frame(tank(robots=robots, obstacles=(), movers=()))
+    frame = draw(Renderer(W, H), tank(robots=robots, obstacles=(), movers=()))
     for i in range(20):
         assert colour_mask(frame, render.robot_colour(i)).sum() > 20, i
 
@@ -136,12 +141,12 @@ def test_twenty_robots_get_twenty_distinct_colours():
 def test_reset_clears_the_trails():
     world = tank(obstacles=(), movers=())
     renderer = Renderer(W, H)
-    renderer.frame(world)
+    draw(renderer, world)
     for _ in range(30):
         world.step([robot_params().max_surge_n], [0.0])
-        with_trail = renderer.frame(world)
+        with_trail = draw(renderer, world)
     renderer.reset()
-    without_trail = renderer.frame(world)
+    without_trail = draw(renderer, world)
     trail = np.any(with_trail != without_trail, axis=-1)
     trail[: render.HEADER_PX] = False
     assert trail.sum() > 10
@@ -152,7 +157,7 @@ def test_gif_is_written_and_reads_back_with_every_frame(tmp_path):
     world, renderer = tank(), Renderer(160, 128)
     frames = []
     for _ in range(5):
-        frames.append(renderer.frame(world))
+        frames.append(draw(renderer, world))
         world.step([0.9], [0.1])
     path = save_animation(frames, tmp_path / "episode.gif", fps=5)
     back = iio.imread(path, index=None)
@@ -164,7 +169,7 @@ def test_mp4_is_written_when_imageio_ffmpeg_is_installed(tmp_path):
     world, renderer = tank(), Renderer(160, 128)  # multiples of 16: no resize by ffmpeg
     frames = []
     for _ in range(5):
-        frames.append(renderer.frame(world))
+        frames.append(draw(renderer, world))
         world.step([0.9], [0.1])
     path = save_animation(frames, tmp_path / "episode.mp4", fps=5)
     assert iio.imread(path, index=..., plugin="FFMPEG").shape[:3] == (5, 128, 160)
@@ -187,7 +192,7 @@ def test_mp4_without_imageio_ffmpeg_names_the_extra(tmp_path, monkeypatch):
 class FakeParallelEnv:
     """The slice of PettingZoo's ParallelEnv that ``record`` uses: two agents, one leaves."""
 
-    def __init__(self, world: World, lifetimes: dict[str, int]):
+    def __init__(self, world: Sensed, lifetimes: dict[str, int]):
         self.world, self.lifetimes = world, lifetimes
         self.renderer = Renderer(96, 80)
 
@@ -205,7 +210,7 @@ class FakeParallelEnv:
         return obs, {}, {}, {}, {}
 
     def render(self):
-        return self.renderer.frame(self.world, caption=f"step {self.t}")
+        return draw(self.renderer, self.world, caption=f"step {self.t}")
 
 
 def test_record_runs_until_every_agent_is_done(tmp_path):
@@ -228,7 +233,7 @@ def test_record_stops_at_max_steps(tmp_path):
 
 
 def test_long_episodes_are_thinned_to_a_bounded_number_of_frames_in_real_time():
-    from sandbox.record import Frames
+    from sandbox.drawing.record import Frames
 
     frames = Frames(fps=10, max_frames=50)
     for k in range(1000):

@@ -11,7 +11,7 @@ import pytest
 import agents
 import sandbox
 from experiments.episode import run_episode
-from sandbox.params import load_yaml
+from sandbox.config.files import load_yaml
 
 
 def only(**weights: float) -> dict[str, float]:

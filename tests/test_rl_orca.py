@@ -13,7 +13,7 @@ import agents
 import sandbox
 from experiments.episode import run_episode
 from sandbox import contract
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 from sandbox.scene import Scene
 
 pytest.importorskip("pyrvo")

@@ -12,7 +12,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
+from tests.helpers.commands import RunsCode
 
 pytest.importorskip("stable_baselines3")
 
@@ -176,8 +177,6 @@ def test_a_learners_state_carrying_a_pickle_payload_is_refused(checkpoint, tmp_p
     import shutil
 
     import torch
-
-    from tests.test_checkpoint import RunsCode
 
     run, marker = tmp_path / "run", tmp_path / "ran"
     shutil.copytree(checkpoint, run)

@@ -199,7 +199,7 @@ def test_ppo_with_a_seed_learns_on_the_vec_env():
 
 
 def test_an_arrival_on_the_time_limits_step_is_a_termination_for_sb3():
-    from tests.test_env_api import arrival_step
+    from tests.helpers.worlds import arrival_step
 
     steps = arrival_step()
     venv = sandbox.vec_env(1, scenario="front_agents", target=[0.3, 0.95], max_cycles=steps)

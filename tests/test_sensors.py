@@ -1,4 +1,4 @@
-"""Sensors as a list (``sandbox.sensors``): the default observation is the contract's, other
+"""Sensors as a list (``sandbox.sensing.sensors``): the default observation is the contract's, other
 sensors add fields after index 8, the compass reads headings set by hand, a sonar may have any
 number of beams, bad settings get one-line errors, and ``conf/sensor`` composes under Hydra."""
 
@@ -15,10 +15,13 @@ from pettingzoo.test import api_test, parallel_api_test
 import agents
 import sandbox
 from experiments import job
-from sandbox import contract, sensors
-from sandbox.params import ConfigError, config_names, load_yaml, sonar_params
-from sandbox.shapes import Rect
-from tests.worlds import lone_robot
+from sandbox import contract
+from sandbox.config.files import config_names, load_yaml
+from sandbox.config.rules import ConfigError
+from sandbox.params import sonar_params
+from sandbox.physics.shapes import Rect
+from sandbox.sensing import sensors
+from tests.helpers.worlds import lone_robot
 
 COMPASS = ["sonar", "compass"]
 HEADING = [contract.OBS_SIZE, contract.OBS_SIZE + 1]  # the compass's cos psi, sin psi
@@ -201,7 +204,8 @@ def test_clashing_field_names_are_refused():
 
 
 def follows_the_protocol(sensor, world) -> None:
-    """``sensor`` has what ``sandbox.sensors.Sensor`` asks, and its refresh fills ``values``."""
+    """``sensor`` has what ``sandbox.sensing.sensors.Sensor`` asks, and its refresh fills
+    ``values``."""
     assert dataclasses.is_dataclass(sensor.params_type)
     assert sensor.fields and all(isinstance(f, contract.Field) for f in sensor.fields)
     sensor.refresh(world)

@@ -6,12 +6,12 @@ import numpy as np
 import pymunk
 import pytest
 
-from sandbox import raycast
-from sandbox.motion import make_script
 from sandbox.params import robot_params, sonar_params
-from sandbox.shapes import Circle, Rect
-from sandbox.world import MoverSpec, RobotSpec, World, WorldSpec
-from tests.worlds import lone_robot
+from sandbox.physics.motion import make_script
+from sandbox.physics.shapes import Circle, Rect
+from sandbox.physics.world import MoverSpec, RobotSpec, World, WorldSpec
+from sandbox.sensing import raycast
+from tests.helpers.worlds import Sensed, lone_robot, sensed
 
 R = robot_params().radius_m
 IDEAL = sonar_params()
@@ -102,7 +102,7 @@ def test_robots_and_moving_obstacles_appear_on_the_sonar():
         [],
         [mover],
     )
-    world = World(spec, robot_params(), IDEAL, seed=0)
+    world = sensed(spec, sonar=IDEAL)
     assert world.readings[0, L1] == pytest.approx(0.6 - 2 * R, abs=1e-3)  # the other robot
     assert world.readings[0, R2] == pytest.approx(0.6 - 2 * R, abs=1e-3)  # the mover
 
@@ -226,7 +226,7 @@ def test_culled_sonar_and_clearance_equal_casting_against_every_shape(seed, n_ro
     # for bit, and so must every clearance.
     from benchmarks.world_step import build
 
-    world = build(n_robots, n_obstacles, seed=seed)
+    world = Sensed(*build(n_robots, n_obstacles, seed=seed))
     sonar = sonar_params(max_incidence_deg=70.0) if seed % 2 else IDEAL
     world.sonar.cos_min = math.cos(math.radians(sonar.max_incidence_deg or 180.0))
     rng = np.random.default_rng(seed)

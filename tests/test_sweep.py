@@ -7,9 +7,7 @@ user would run them, so the config tree must be found from outside the repositor
 from __future__ import annotations
 
 import json
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +20,10 @@ from experiments import sweep as sweep_module
 from experiments.job import CONDITION
 from experiments.metrics import Trajectory, episode_metrics
 from experiments.tables import IDENTITY
-from sandbox.params import ConfigError, config_names
-from tests.configs import SELF_CONTAINED
+from sandbox.config.files import config_names
+from sandbox.config.rules import ConfigError
+from tests.helpers.commands import sweep
+from tests.helpers.configs import SELF_CONTAINED
 
 TINY = ["seeds=2", "env.max_time_s=20", "hydra/launcher=basic"]
 JOBS = ("agent=basic,env.max_time_s=20,seeds=2", "agent=fuzzy,env.max_time_s=20,seeds=2")
@@ -69,18 +69,6 @@ def metric_columns() -> list[str]:
         min_clearance_walls_m=1.0, energy_j=0.0, max_time_s=1.0,
     )  # fmt: skip
     return [*row, "pass_side"]
-
-
-def sweep(cwd: Path, *args: str, module: str = "experiments.sweep", **env: str):
-    """Run a sweep in ``cwd`` as a user would; the finished process."""
-    return subprocess.run(
-        [sys.executable, "-m", module, *args],
-        cwd=cwd,
-        env={**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", **env},
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 @pytest.fixture(scope="module")

@@ -29,7 +29,7 @@ from agents.fuzzy.rulebase import (
     table_names,
 )
 from agents.fuzzy.table import ResponseTable, table_error
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 
 def plot_surfaces(path: str, side: str = "left", vz: str = "VS") -> None:

@@ -28,7 +28,7 @@ from agents.fuzzy.rulebase import STEP_HI, RuleBase
 from agents.fuzzy.table import ResponseTable
 from agents.guidance import CRUISE, GuidanceController, safety_distances_m
 from sandbox import contract
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 INFERENCES = ("exact", "table")
 SPEED_MODES = ("proportional", "normalised", "constant")

@@ -32,7 +32,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import yaml
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 COMBINE_MODES = ("nearest_side", "all_rules")
 TIE_RULES = ("target", "left")

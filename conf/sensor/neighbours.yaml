@@ -3,6 +3,6 @@
 # after the sensors listed before it). Carry it with sensor=[sonar,neighbours]. More than the
 # paper's robot knows: it sees what comes from behind.
 neighbours:
-  _target_: sandbox.neighbours.Neighbours
+  _target_: sandbox.sensing.neighbours.Neighbours
   slots: 3                       # bodies reported, nearest first (count)
   range_m: 1.5                   # centres farther than this are not tracked (m)

@@ -6,7 +6,7 @@ from __future__ import annotations
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
-from sandbox.params import config_names
+from sandbox.config.files import config_names
 
 
 def needs_input(name: str) -> bool:

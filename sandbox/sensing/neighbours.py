@@ -1,8 +1,8 @@
 """A neighbour tracker: where the nearest other robots and moving obstacles are, and how fast
 they move, in the robot's own frame.
 
-A sensor of ``sandbox.sensors`` (this module and ``conf/sensor/neighbours.yaml``), standing for
-what an acoustic modem or a tracking system would tell a robot. For each of the ``slots``
+A sensor of ``sandbox.sensing.sensors`` (this module and ``conf/sensor/neighbours.yaml``), standing
+for what an acoustic modem or a tracking system would tell a robot. For each of the ``slots``
 nearest other bodies (robots, parked or not, and movers) whose centres lie within ``range_m``,
 nearest first, it gives PRESENT (1, or 0 for an empty slot), the centre's position (DX ahead,
 DY to the left) and its velocity relative to the robot's (DVX, DVY), in the robot's body frame.
@@ -19,8 +19,9 @@ import dataclasses
 import numpy as np
 from numba import njit
 
+from sandbox.config.rules import ruled, validate
 from sandbox.contract import Field
-from sandbox.params import RobotParams, ruled, validate
+from sandbox.params import RobotParams
 
 
 @dataclasses.dataclass(frozen=True)
@@ -35,7 +36,7 @@ class NeighboursParams:
 
 
 class Neighbours:
-    """Tracks every robot's nearest neighbours (a ``sandbox.sensors.Sensor``)."""
+    """Tracks every robot's nearest neighbours (a ``sandbox.sensing.sensors.Sensor``)."""
 
     params_type = NeighboursParams
 

@@ -18,10 +18,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from sandbox.shapes import Circle, Rect
+from sandbox.physics.shapes import Circle, Rect
 
 if TYPE_CHECKING:
-    from sandbox.world import World
+    from sandbox.physics.world import World
+    from sandbox.sensing.rig import Rig
 
 Colour = tuple[int, int, int]
 
@@ -129,8 +130,11 @@ class Renderer:
         self._world = None
 
     # -- the frame ---------------------------------------------------------------------------
-    def frame(self, world: World, done: Collection[int] = (), caption: str = "") -> np.ndarray:
-        """Draw ``world`` now and return it as an (height, width, 3) uint8 RGB array.
+    def frame(
+        self, world: World, rig: Rig, done: Collection[int] = (), caption: str = ""
+    ) -> np.ndarray:
+        """Draw ``world`` now, with the beams of ``rig``'s sonar as long as their readings, and
+        return it as an (height, width, 3) uint8 RGB array.
 
         ``done`` holds the indices of robots whose agent finished: they are drawn faded and
         without beams. ``caption`` follows the time on the header line.
@@ -146,7 +150,7 @@ class Renderer:
             faded(robot_colour(i)) if i in done else robot_colour(i) for i in range(len(centres))
         ]
         self._draw_targets(world, colours)
-        self._draw_beams(world, done)
+        self._draw_beams(world, rig, done)
         self._draw_movers(world)
         self._draw_robots(world, centres, colours)
         text = f"t = {world.time_s:.1f} s" + (f"   {caption}" if caption else "")
@@ -199,10 +203,9 @@ class Renderer:
             pg.draw.line(s, colour, (x - d, y), (x + d, y))
             pg.draw.line(s, colour, (x, y - d), (x, y + d))
 
-    def _draw_beams(self, world: World, done: Collection[int]) -> None:
+    def _draw_beams(self, world: World, rig: Rig, done: Collection[int]) -> None:
         """Each beam as a cone from the hull ring as long as its reading; echoes in red."""
-        poses, ranges = world.poses, world.readings
-        sonar = world.sonar
+        poses, ranges, sonar = world.poses, rig.readings, rig.sonar
         axis = poses[:, 2:3] + sonar.mounts  # (n, beams) world angle of each beam
         ring = poses[:, None, :2] + world.robot.radius_m * _unit(axis)  # (n, beams, 2)
         half = math.radians(sonar.params.aperture_deg) / 2

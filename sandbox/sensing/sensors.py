@@ -1,11 +1,12 @@
 """Sensors as a list: what every robot carries, and the observation they make together.
 
 A sensor is a class that follows ``Sensor``: it is made from its validated parameters, the
-robot's and a random stream of its own; the world refreshes it after every control period; and
-it declares the observation fields (``sandbox.contract.Field``) its ``values`` fill. The sonar
-(``sandbox.sonar``) is the first and is always carried: its beams lead the observation, then the
-contract's target and motion fields, then the other sensors' fields in the order they are
-listed. With the default sensors, the sonar alone, that is exactly ``contract.OBSERVATION``.
+robot's and a random stream of its own; the rig (``sandbox.sensing.rig``) refreshes it after
+every control period; and it declares the observation fields (``sandbox.contract.Field``) its
+``values`` fill. The sonar (``sandbox.sensing.sonar``) is the first and is always carried: its
+beams lead the observation, then the contract's target and motion fields, then the other
+sensors' fields in the order they are listed. With the default sensors, the sonar alone, that is
+exactly ``contract.OBSERVATION``.
 
 The sensors are chosen by name from ``conf/sensor/`` (``sensor=[sonar,compass]`` under Hydra,
 ``sensors=["sonar", "compass"]`` in Python). Each file there holds, under the sensor's name,
@@ -24,7 +25,9 @@ from typing import Any, ClassVar, Protocol
 import numpy as np
 
 from sandbox import contract
-from sandbox.params import ConfigError, RobotParams, build, load_yaml, show
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError, build, show
+from sandbox.params import RobotParams
 
 SONAR = "sonar"
 """The sensor every robot carries; its parameters are the ``sonar`` config (conf/sonar)."""
@@ -46,7 +49,8 @@ class Sensor(Protocol):
         ...
 
     def refresh(self, world: Any) -> None:
-        """Read ``world`` (``sandbox.world.World``) after a control period, or at its start."""
+        """Read ``world`` (``sandbox.physics.world.World``) after a control period, or at its
+        start."""
         ...
 
 
@@ -129,7 +133,7 @@ def _mount(name: str, overrides: Mapping[str, Any]) -> Mount:
     except (ImportError, AttributeError, ValueError):
         raise ConfigError(
             f"sensor.{name}._target_={show(target)} must name a sensor class, e.g. "
-            "sandbox.compass.Compass"
+            "sandbox.sensing.compass.Compass"
         ) from None
     return Mount(name, kind, build(kind.params_type, values, f"sensor.{name}"))
 

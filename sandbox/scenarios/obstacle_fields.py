@@ -15,8 +15,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from sandbox.params import ConfigError, Rule, ruled, show, validate
-from sandbox.shapes import Circle, Obstacle, Rect
+from sandbox.config.rules import ConfigError, Rule, ruled, show, validate
+from sandbox.physics.shapes import Circle, Obstacle, Rect
 
 Bounds = tuple[float, float, float, float]  # xmin, ymin, xmax, ymax (m)
 Point = tuple[float, float]

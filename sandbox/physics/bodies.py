@@ -18,7 +18,7 @@ construction: adding or removing one afterwards is refused.
 checks at construction that the body order, the record layouts and the writes are what it
 relies on, failing loudly if a pymunk upgrade changed them. It needs ``get_body_layout``,
 which ``pymunk.batch`` has from pymunk 7.4 on: ``AVAILABLE`` says whether this pymunk has it
-(``sandbox.world`` runs the Python path where it does not).
+(``sandbox.physics.world`` runs the Python path where it does not).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ import pymunk
 import pymunk.batch as batch
 from pymunk._chipmunk_cffi import ffi, lib
 
-from sandbox.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y
+from sandbox.physics.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y
 
 Fields = batch.BodyFields
 STATE = Fields.POSITION | Fields.ANGLE | Fields.VELOCITY | Fields.ANGULAR_VELOCITY

@@ -2,16 +2,16 @@
 
 One call to ``World.step`` advances one control period (0.1 s, the sonar interval, by default)
 in ``substeps`` physics steps. In each sub-step every robot gets the force and torque that
-integrate its hydrodynamics exactly (``sandbox.hydro``), moving obstacles follow their scripts
-as kinematic bodies, and pymunk resolves the rigid contacts. After the period the sensors (the
-sonar and any others, ``sandbox.sensors``) are refreshed and every robot's clearance is
-measured with compiled kernels (``sandbox.raycast``).
+integrate its hydrodynamics exactly (``sandbox.physics.hydro``), moving obstacles follow their
+scripts as kinematic bodies, and pymunk resolves the rigid contacts. The world holds what the
+sensors read (poses, velocities, the circles and segments of every surface) but senses nothing
+itself: the robots' sensors (``sandbox.sensing.rig``) read it after each period.
 
 ``forcing="batched"`` (the default) reads every body's state in one call, computes all
 robots' forces in one kernel, writes them back in one call and steps Chipmunk, each straight
-through pymunk's C layer (``sandbox.bodies``), so its cost per sub-step hardly grows with the
-number of robots. ``"python"`` does the same robot by robot through pymunk's Python API: the
-reference the tests compare against. Both give the same bits. A pymunk older than 7.4 has no
+through pymunk's C layer (``sandbox.physics.bodies``), so its cost per sub-step hardly grows
+with the number of robots. ``"python"`` does the same robot by robot through pymunk's Python API:
+the reference the tests compare against. Both give the same bits. A pymunk older than 7.4 has no
 ``pymunk.batch.get_body_layout``; there ``"batched"`` runs the Python path (``forcing`` then
 reads ``"python"``), with a warning once.
 """
@@ -22,20 +22,24 @@ import dataclasses
 import warnings
 from collections.abc import Sequence
 from importlib import metadata
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pymunk
 
-from sandbox import bodies, raycast
-from sandbox.hydro import COL_PSI, COL_R, COL_VX, COL_VY, COL_X, COL_Y, Hydrodynamics, forcing_all
-from sandbox.motion import Script
-from sandbox.params import RobotParams, SonarParams
-from sandbox.shapes import Circle, Obstacle, Rect
-from sandbox.sonar import Sonar
-
-if TYPE_CHECKING:
-    from sandbox.sensors import Mount, Sensor
+from sandbox.params import RobotParams
+from sandbox.physics import bodies
+from sandbox.physics.hydro import (
+    COL_PSI,
+    COL_R,
+    COL_VX,
+    COL_VY,
+    COL_X,
+    COL_Y,
+    Hydrodynamics,
+    forcing_all,
+)
+from sandbox.physics.motion import Script
+from sandbox.physics.shapes import Circle, Obstacle, Rect
 
 ROBOT, WALL, OBSTACLE, MOVER = 1, 2, 3, 4
 KIND = {ROBOT: "robot", WALL: "wall", OBSTACLE: "obstacle", MOVER: "mover"}
@@ -94,14 +98,11 @@ class World:
         self,
         spec: WorldSpec,
         robot: RobotParams,
-        sonar: SonarParams,
-        seed: int | None = None,
         control_period_s: float = 0.1,
         substeps: int = 5,
         collision_slop_m: float = 0.001,
         solver_iterations: int = 20,
         forcing: str = "batched",
-        sensors: Sequence[Mount] = (),
     ):
         if forcing not in FORCING:
             raise ValueError(f"forcing={forcing!r} must be one of {FORCING}")
@@ -143,13 +144,6 @@ class World:
         self._interrupted = False
         self.energy_j = np.zeros(len(self.bodies))
         self.space.on_collision(ROBOT, None, begin=self._on_begin)
-        # Every robot carries the sonar and the ``sensors`` (sandbox.sensors), each with its own
-        # random stream, so that adding a sensor leaves the others' readings as they were.
-        self.sonar = Sonar(sonar, robot, np.random.default_rng(seed))
-        self.sensors: list[Sensor] = [self.sonar]
-        for k, mount in enumerate(sensors, start=1):
-            stream = np.random.SeedSequence(seed, spawn_key=(k,))
-            self.sensors.append(mount.build(robot, np.random.default_rng(stream)))
         if forcing == "batched":
             self._states = bodies.BodyStates(self.space, self.bodies + self.movers)
             self._columns = self._states.columns[STATE_COLUMNS]
@@ -278,28 +272,18 @@ class World:
         return np.array(rows).reshape(n, 6), np.array(movers).reshape(m, 2)
 
     def _sync(self) -> None:
-        """Refresh the state arrays, the sensors and the clearances after a change of state."""
+        """Refresh the state arrays and the surfaces' positions after a change of state."""
         self.robot_states, movers = self._read_states()  # robot_states: x, y, psi, vx, vy, r
         self.poses = self.robot_states[:, :3]
         m0, m = self._n_static, len(self.movers)
         self.circles[m0 : m0 + m, :2] = movers
         self.circles[m0 + m :, :2] = self.poses[:, :2]
-        for sensor in self.sensors:
-            sensor.refresh(self)
-        self.clearance = raycast.clearance(
-            self.poses[:, :2], self.robot.radius_m, self.circles, self.segments
-        )
 
     # -- views ------------------------------------------------------------------------------
     @property
     def time_s(self) -> float:
         """Simulated time since the start (s)."""
         return self._ticks * self.dt
-
-    @property
-    def readings(self) -> np.ndarray:
-        """Held sonar readings, (n_robots, 4) metres, beams L1, L2, R1, R2."""
-        return self.sonar.readings
 
     def velocities(self) -> np.ndarray:
         """World-frame velocities (vx, vy, r) of every robot, (n_robots, 3)."""

@@ -1,5 +1,5 @@
 """Ultrasonic ranging on the hull ring (Sec. 2.3 of the paper): the first sensor of
-``sandbox.sensors``, carried by every robot.
+``sandbox.sensing.sensors``, carried by every robot.
 
 Each beam is a fan of rays across its aperture; it reads the distance from the hull ring to the
 first echo of any of its rays, so an obstacle off the beam axis but inside the cone is seen.
@@ -22,8 +22,10 @@ import math
 
 import numpy as np
 
-from sandbox import contract, raycast
-from sandbox.params import ConfigError, RobotParams, SonarParams, show
+from sandbox import contract
+from sandbox.config.rules import ConfigError, show
+from sandbox.params import RobotParams, SonarParams
+from sandbox.sensing import raycast
 
 
 def beam_fields(params: SonarParams) -> tuple[contract.Field, ...]:

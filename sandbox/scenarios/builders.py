@@ -21,12 +21,13 @@ from typing import Any
 
 import numpy as np
 
-from sandbox.fields import COUNT, FieldSpec, random_field
-from sandbox.motion import make_script
-from sandbox.params import ConfigError, Rule, load_yaml, show
-from sandbox.params import build as build_params
-from sandbox.shapes import make_obstacle
-from sandbox.world import MoverSpec, RobotSpec, WorldSpec
+from sandbox.config.files import load_yaml
+from sandbox.config.rules import ConfigError, Rule, show
+from sandbox.config.rules import build as build_params
+from sandbox.physics.motion import make_script
+from sandbox.physics.shapes import make_obstacle
+from sandbox.physics.world import MoverSpec, RobotSpec, WorldSpec
+from sandbox.scenarios.obstacle_fields import COUNT, FieldSpec, random_field
 
 Builder = Callable[[dict[str, Any], np.random.Generator, float], WorldSpec]
 BUILDERS: dict[str, Builder] = {}

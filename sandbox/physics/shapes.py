@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from sandbox.params import ConfigError, Rule
+from sandbox.config.rules import ConfigError, Rule
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """A heading compass: each robot's heading psi as (cos psi, sin psi), with Gaussian noise.
 
-The second sensor of ``sandbox.sensors`` and the example of adding one (this module and
+The second sensor of ``sandbox.sensing.sensors`` and the example of adding one (this module and
 ``conf/sensor/compass.yaml``). The heading is read in the tank frame, counter-clockwise from
 the +x axis, as the robot's pose holds it; its cosine and sine, rather than the angle, have no
 jump at +-pi for a learning agent to stumble on. ``noise_std_rad`` perturbs the angle before
@@ -15,8 +15,9 @@ import math
 
 import numpy as np
 
+from sandbox.config.rules import ruled, validate
 from sandbox.contract import Field
-from sandbox.params import RobotParams, ruled, validate
+from sandbox.params import RobotParams
 
 
 @dataclasses.dataclass(frozen=True)
@@ -30,7 +31,7 @@ class CompassParams:
 
 
 class Compass:
-    """Reads every robot's heading (a ``sandbox.sensors.Sensor``)."""
+    """Reads every robot's heading (a ``sandbox.sensing.sensors.Sensor``)."""
 
     params_type = CompassParams
     fields = (

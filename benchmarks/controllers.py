@@ -5,23 +5,18 @@ readings, bearings and speeds are the ones controllers meet. For each agent conf
 the cost of one ``act`` call and of ``act_many`` for 16 robots at once; for the fuzzy planner
 also the bare exact inference (``infer_one``) and scikit-fuzzy's ``ControlSystemSimulation``
 on the same (d_left, d_right, alpha) inputs, with their ratio. Times are printed, never
-asserted. Run: ``python benchmarks/agents.py``.
+asserted. Run: ``python -m benchmarks.controllers``.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 
 # This file's folder, first on the path when run as a script, would shadow the ``agents``
 # package: import from the repo root instead.
-sys.path.remove(str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
 import agents
 import sandbox
 from agents.fuzzy import infer_one

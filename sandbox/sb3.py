@@ -28,8 +28,8 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices
 
+from sandbox.config.rules import ConfigError, Rule
 from sandbox.env import SURParallelEnv
-from sandbox.params import ConfigError, Rule
 from sandbox.wrappers import FixedAgents
 
 

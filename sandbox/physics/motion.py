@@ -12,7 +12,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 
-from sandbox.params import ConfigError
+from sandbox.config.rules import ConfigError
 
 Bounds = tuple[float, float, float, float]
 

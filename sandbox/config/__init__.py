@@ -1,0 +1,2 @@
+"""The config framework: the rules a value must meet (``rules``) and the loader of ``conf/``'s
+YAML groups without Hydra (``files``)."""
