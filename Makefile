@@ -25,13 +25,13 @@ PACKAGES := sandbox agents experiments conf hydra_plugins integrations
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e .
 	$(PY) -m compileall -q $(PACKAGES)
-	$(PY) -m experiments.warmup
+	$(PY) -m experiments.launching.warmup
 	touch $@
 
 $(DEV_STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e ".[dev,docs,marl,orca]"  # torch pinned (see pyproject.toml)
 	$(PY) -m compileall -q $(PACKAGES)
-	$(PY) -m experiments.warmup
+	$(PY) -m experiments.launching.warmup
 	touch $@ $(STAMP)
 
 install: $(STAMP)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from agents.base import Controller, act_all
+from agents.base import Controller, act_all, attach
 from sandbox.config.files import load_yaml
 from sandbox.config.rules import ConfigError
 
@@ -18,7 +18,7 @@ from sandbox.config.rules import ConfigError
 def config(name: str, **params: Any) -> dict[str, Any]:
     """The agent's config from ``conf/agent/<name>.yaml`` with ``params`` merged in.
 
-    Read as Hydra would compose it (``sandbox.params.load_yaml``), so the Python API and the
+    Read as Hydra would compose it (``sandbox.config.files.load_yaml``), so the Python API and the
     entry points build the same controller.
 
     Args:
@@ -106,4 +106,4 @@ def make(name: str, **params: Any) -> Any:
     return instantiate(config(name, **params))
 
 
-__all__ = ["Controller", "act_all", "config", "instantiate", "make"]
+__all__ = ["Controller", "act_all", "attach", "config", "instantiate", "make"]

@@ -1,9 +1,11 @@
-"""What every controller is: a per-robot object with ``reset`` and ``act``.
+"""What every controller is: a per-robot object with ``reset``, ``act`` and ``attach``.
 
 A controller drives one robot from that robot's observation (``sandbox.contract``) to its action
-(surge and yaw fractions in [-1, 1]). Entry points make one instance per robot. A class that can
+(surge and yaw fractions in [-1, 1]). Entry points make one instance per robot; after each
+reset of the env they ``reset`` it and ``attach`` it to the env as its robot. A class that can
 decide for many robots faster at once overrides ``act_many``; the default loops over ``act``.
-Any class with ``reset`` and ``act`` works: it need not inherit from ``Controller``.
+Any class with ``reset`` and ``act`` works: it need not inherit from ``Controller``, and need
+not have ``attach`` (``attach`` below calls it only where it exists).
 """
 
 from __future__ import annotations
@@ -23,12 +25,25 @@ class Controller:
         """The action, shape (2,), for one robot's observation, shape (9,) or longer."""
         raise NotImplementedError
 
+    def attach(self, env, index: int) -> None:
+        """Given ``env`` after each reset, and this controller's robot's index in it. A
+        controller that reads only its observation ignores them (this default); one that reads
+        privileged state keeps them (ORCA reads ``env.scene()``)."""
+
     @classmethod
     def act_many(cls, controllers: Sequence[Controller], observations: np.ndarray) -> np.ndarray:
         """Actions (n, 2) of ``controllers`` (one per robot) for observations (n, 9)."""
         return np.array(
             [c.act(o) for c, o in zip(controllers, observations, strict=True)], dtype=np.float32
         ).reshape(-1, 2)
+
+
+def attach(controller, env, index: int) -> None:
+    """``controller.attach(env, index)``, for a controller of the protocol's optional method
+    (every ``Controller`` has it; a plain class with ``reset`` and ``act`` may not)."""
+    method = getattr(controller, "attach", None)
+    if method is not None:
+        method(env, index)
 
 
 def act_all(controllers: Sequence, observations: np.ndarray) -> np.ndarray:

@@ -2,12 +2,12 @@
 
 It points numba's cache at a fresh temporary folder (unless ``--cached``, which uses the
 project's own cache, to show what a later run pays), runs the two halves of
-``experiments.warmup`` one after the other in this process (the world's kernels, then the
+``experiments.launching.warmup`` one after the other in this process (the world's kernels, then the
 controllers'), and prints, per compiled function, the time numba spent compiling it alone
 (its callees' compiles subtracted), then the total and the wall and CPU time of it all. ``make
-install`` runs the two halves in two processes at once instead (``python -m experiments.warmup``,
-which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)`` makes it start cold).
-Run: ``python -m benchmarks.compile_times``.
+install`` runs the two halves in two processes at once instead (``python -m
+experiments.launching.warmup``, which prints its own wall time; ``NUMBA_CACHE_DIR=$(mktemp -d)``
+makes it start cold). Run: ``python -m benchmarks.compile_times``.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ def main() -> None:
     from numba.core import event  # after NUMBA_CACHE_DIR is set
 
     with event.install_recorder("numba:compile") as recorder:
-        from experiments import warmup
+        from experiments.launching import warmup
 
         warmup.warm_world()
         warmup.warm_controllers()

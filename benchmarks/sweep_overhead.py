@@ -14,7 +14,7 @@ median of the others.
   sweeper does before the launch (and about what the checks would cost if they composed each
   job instead of each condition once);
 - after, on the folder of a sweep it runs first (``--seeds`` episodes per condition, the
-  default launcher): collecting the job folders (``aggregate.collect``), the tables, and the
+  default launcher): collecting the job folders (``results.collect``), the tables, and the
   figures drawn by one and by two forked workers (``aggregate.figures``).
 
 Run: ``python -m benchmarks.sweep_overhead [--rounds 3] [--seeds 30] [--sweep agent=fuzzy
@@ -35,6 +35,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from experiments.analysis import results
+
 SWEEP = ["obstacles=20,30", "hydra.launcher.n_jobs=2"]  # the default sweep on two workers
 
 
@@ -49,7 +51,8 @@ def before(steps: dict[str, list[float]], args: list[str]) -> None:
     """One round of the steps of the sweep's main process before its launch, into ``steps``."""
     from hydra import compose, initialize_config_module
 
-    from experiments import job, preflight, sweep
+    from experiments import sweep
+    from experiments.launching import job, preflight
 
     seconds, master = timed(preflight.master_config, "sweep", args)
     steps.setdefault("master config (preflight.master_config)", []).append(seconds)
@@ -75,9 +78,10 @@ def before(steps: dict[str, list[float]], args: list[str]) -> None:
 
 def after(steps: dict[str, list[float]], folder: Path) -> None:
     """One round of what the aggregate does after the last job of the sweep in ``folder``."""
-    from experiments import aggregate, tables
+    from experiments.analysis import tables
+    from experiments.launching import aggregate
 
-    seconds, (episodes, scenes, _) = timed(aggregate.collect, folder)
+    seconds, (episodes, scenes, _) = timed(results.collect, folder)
     steps.setdefault("collect the job folders", []).append(seconds)
     rows = episodes.drop(columns="job")
     seconds, summary = timed(tables.summary, rows)

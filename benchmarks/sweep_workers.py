@@ -88,7 +88,8 @@ def sweep(n_jobs: int, args: list[str], root: Path) -> Run:
 def jobs_only(args: list[str]) -> None:
     """In a child process: compose the sweep's jobs (as its checks do) and run their
     episodes, nothing else."""
-    from experiments import cli, job, preflight, sweep
+    from experiments import sweep
+    from experiments.launching import cli, job, preflight
 
     cli.register_resolvers()
     args = sweep.chunked(args, preflight.master_config("sweep", args))  # chunk=: every part's seeds

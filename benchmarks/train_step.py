@@ -1,6 +1,6 @@
 """Training speed of the PPO recipe: agent-steps/s on ``multi`` with 4 robots against MPE2.
 
-The same learner (``conf/train/ppo.yaml`` through ``experiments.train.make_model``: PPO with
+The same learner (``conf/train/ppo.yaml`` through ``experiments.learning.ppo.make_model``: PPO with
 VecMonitor and VecNormalize, 4 copies) trains for the same number of agent-steps on this env
 (``sandbox.vec_env``, 4 worlds x 4 robots, in one process) and on MPE2's ``simple_spread``
 (``v4``, or ``v3`` under an older mpe2; N=4, continuous actions), vectorised the usual way with
@@ -24,8 +24,8 @@ from omegaconf import DictConfig
 
 import sandbox
 from agents.torch_threads import set_torch_threads
-from experiments import cli, job
-from experiments.train import make_model
+from experiments.launching import cli, job
+from experiments.learning.ppo import make_model
 
 STEPS = 65536  # 8 PPO rollouts of 512 x 16 agent-steps
 

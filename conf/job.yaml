@@ -1,5 +1,5 @@
 # One condition of the study: the environment, the robot, its sonar, the scenario and the agent,
-# run for `seeds` episodes in one process (experiments/job.py). The primary configs sweep.yaml,
+# run for `seeds` episodes in one process (experiments/launching/job.py). The primary configs sweep.yaml,
 # run.yaml and reproduce.yaml start from this one; every key here can be set on their command
 # lines (e.g. `obstacles=30`, `agent=basic`, `sonar=noisy`, `sonar.noise_std_m=0.01`).
 defaults:

@@ -25,6 +25,6 @@ hydra:
       agent: fuzzy,basic
   callbacks:
     aggregate:                   # the tables, figures and verdicts, when the multirun ends
-      _target_: experiments.aggregate.Aggregate
+      _target_: experiments.launching.aggregate.Aggregate
       reference: ${reference}
       correction: ${correction}

@@ -2,7 +2,7 @@
 
 import agents
 import sandbox
-from experiments.episode import run_episode
+from experiments.analysis.episode import run_episode
 
 env = sandbox.parallel_env(scenario="front")
 episode = run_episode(env, [agents.make("fuzzy")], seed=0)

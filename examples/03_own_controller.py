@@ -5,7 +5,7 @@ from pathlib import Path
 
 import agents
 import sandbox
-from experiments.episode import run_episode
+from experiments.analysis.episode import run_episode
 
 sys.path.insert(0, str(Path(__file__).parent))  # make my_controller importable
 

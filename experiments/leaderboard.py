@@ -11,9 +11,9 @@ none`` writes the table of the sweeps already there.
 
 The table, one row per task and controller: success (reached without contact) with its 95 %
 Wilson interval, contacts per robot, time to target and path length (over the robots that
-arrived) with 95 % bootstrap intervals (``experiments.tables.summary``), and each controller's
-difference from the task's best hand-written planner (highest success, then fewest contacts)
-in success and in contacts per robot, with the seed-paired 95 % bootstrap interval
+arrived) with 95 % bootstrap intervals (``experiments.analysis.tables.summary``), and each
+controller's difference from the task's best hand-written planner (highest success, then fewest
+contacts) in success and in contacts per robot, with the seed-paired 95 % bootstrap interval
 (``experiments.rate_difference``). It is written as ``<out>/leaderboard.csv`` (every number)
 and ``<out>/leaderboard.md``, and with ``--publish PATH`` also to PATH (the docs' copy).
 Exit status: 0, 2 for bad input, otherwise the first failing sweep's.
@@ -33,8 +33,8 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 from agents import checkpoint as checkpoint_format
-from experiments import cli, formats, tables
-from experiments.rate_difference import rate_differences
+from experiments.analysis import formats, tables
+from experiments.launching import cli
 from sandbox.config.rules import ConfigError
 
 CONFIG = Path(__file__).resolve().parents[1] / "conf" / "leaderboard.yaml"
@@ -103,7 +103,7 @@ def table(frames: Sequence[pd.DataFrame], hand_written: Sequence[str]) -> pd.Dat
         best = best_planner(summary, hand_written)
         summary["reference"] = best
         for column in DIFFERENCES:
-            diff = rate_differences(frame, reference=best, rate=column)[
+            diff = tables.rate_differences(frame, reference=best, rate=column)[
                 ["agent", "difference", "ci_low", "ci_high"]
             ]
             diff.columns = ["agent", *(f"{column}_{k}" for k in ("diff", "diff_low", "diff_high"))]

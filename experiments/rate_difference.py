@@ -4,7 +4,8 @@
 which treats every robot-episode as independent. The robots of one episode share a world and
 meet each other, so this table resamples whole seeds instead: for each seed, the agent's rate
 over its robots minus the reference's on the same seed (same layout), and the 95 % BCa bootstrap
-CI of the mean of those per-seed differences (``stats.bootstrap_ci``). With the same robots per
+CI of the mean of those per-seed differences
+(``experiments.analysis.tables.rate_differences``). With the same robots per
 seed the mean is exactly the difference of the two rates. It prints a Markdown table, one row
 per condition and agent, and writes it to ``<sweep folder>/rate_difference.md``.
 """
@@ -16,37 +17,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from experiments import cli, formats, stats, tables
+from experiments.analysis import formats
+from experiments.analysis.tables import rate_differences
+from experiments.launching import cli
 from sandbox.config.rules import ConfigError
-
-
-def rate_differences(
-    episodes: pd.DataFrame, reference: str = "fuzzy", rate: str = "success"
-) -> pd.DataFrame:
-    """Per condition and agent: n seeds, both rates, their difference and its paired CI."""
-    keys = tables.condition_keys(episodes)
-    rows = []
-    for condition, group in episodes.groupby(keys, sort=True, dropna=False):
-        per_seed = group.groupby(["agent", "seed"])[rate].mean().unstack("agent")
-        if reference not in per_seed:
-            continue
-        for agent in sorted(set(per_seed) - {reference}):
-            pair = per_seed[[agent, reference]].dropna()
-            difference = pair[agent] - pair[reference]
-            low, high = stats.bootstrap_ci(difference.to_numpy())
-            rows.append(
-                {
-                    **dict(zip(keys, condition, strict=True)),
-                    "agent": agent,
-                    "seeds": len(pair),
-                    f"{rate}_agent": pair[agent].mean(),
-                    f"{rate}_{reference}": pair[reference].mean(),
-                    "difference": difference.mean(),
-                    "ci_low": low,
-                    "ci_high": high,
-                }
-            )
-    return pd.DataFrame(rows)
 
 
 def read_episodes(sweep: Path, reference: str, rate: str) -> pd.DataFrame:

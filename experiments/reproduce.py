@@ -6,8 +6,8 @@ Fig. 18's simulated and real twins, Table 3's mover speeds and two robustness ch
 ``reading=paper``. Every part is checked before any runs (``preflight.plan``: bad input stops
 the whole reproduction with one line), then run as ``python -m experiments.sweep`` into
 ``<results>/reproduce/<timestamp>_<pid>/<part>/``, where it writes its own tables and figures.
-When all have ended, ``experiments.report`` writes ``report.md`` and its tables (CSV) in the
-top folder, and ``results/latest`` points there. Command-line overrides (``seeds=10``,
+When all have ended, ``experiments.analysis.report`` writes ``report.md`` and its tables (CSV) in
+the top folder, and ``results/latest`` points there. Command-line overrides (``seeds=10``,
 ``hydra/launcher=basic``) go to every part; ``hydra.sweep.dir=<a reproduction's folder>``
 resumes one, each part skipping the jobs that finished; ``only=fig18,table3`` runs those parts
 alone.
@@ -25,7 +25,8 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from experiments import aggregate, cli, job, preflight, report
+from experiments.analysis import report
+from experiments.launching import aggregate, cli, job, preflight
 from sandbox.config.rules import ConfigError
 
 FOLDER_KEY = "hydra.sweep.dir="

@@ -1,11 +1,11 @@
 """``python -m experiments.run scenario=front agent=fuzzy``: one condition, its metrics printed.
 
-The same job as one point of a sweep (``experiments.job``), run in this process with Hydra's
-single-run mode (``conf/run.yaml``), so every key of ``conf/job.yaml`` can be set on the command
-line. It writes ``episodes.csv`` and ``summary.csv`` (and ``.md``) into
+The same job as one point of a sweep (``experiments.launching.job``), run in this process with
+Hydra's single-run mode (``conf/run.yaml``), so every key of ``conf/job.yaml`` can be set on the
+command line. It writes ``episodes.csv`` and ``summary.csv`` (and ``.md``) into
 ``results/run/<timestamp>_<pid>/`` and prints each metric's mean with its 95 % CI. With
 ``render=gif`` (or ``mp4``) the first episode is also saved as an animation, and the figures of
-``experiments.figures`` (trajectories, path and time, cross-track) go to ``figures/``. Bad
+``experiments.analysis.figures`` (trajectories, path and time, cross-track) go to ``figures/``. Bad
 input ends with one line and exit status 2, found before the run folder is made
 (``preflight.plan``).
 """
@@ -21,8 +21,9 @@ import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from experiments import aggregate, cli, formats, interrupts, job, preflight, progress, tables
-from experiments.metrics import REACHED_ONLY
+from experiments.analysis import formats, results, tables
+from experiments.analysis.metrics import REACHED_ONLY
+from experiments.launching import aggregate, cli, interrupts, job, preflight, progress
 from sandbox.config.rules import ConfigError
 from sandbox.drawing.record import Frames, check_path, save_animation
 
@@ -99,7 +100,7 @@ def run_condition(cfg: DictConfig) -> None:
 
     with progress.Heartbeat("run", cfg.seeds) as beat:
         rows, episodes = job.run_episodes(cfg, frames=frames, on_episode=beat.episode)
-    formats.write_csv(rows, folder / job.EPISODES)
+    formats.write_csv(rows, folder / results.EPISODES)
     summary = tables.summary(rows)
     formats.write_csv(summary, folder / "summary.csv")
     (folder / "summary.md").write_text(formats.to_markdown(summary))

@@ -35,7 +35,8 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from experiments import aggregate, cli, interrupts, job, pool, preflight, progress
+from experiments.analysis import results
+from experiments.launching import cli, interrupts, job, pool, preflight, progress
 from sandbox.config.rules import ConfigError
 
 log = logging.getLogger(__name__)
@@ -190,13 +191,13 @@ def launch(config_name: str, argv: list[str]) -> int:
         return cli.JOBS_FAILED
     if plan is None:
         return 0
-    return cli.JOBS_FAILED if (plan.folder / job.FAILED).is_file() else 0
+    return cli.JOBS_FAILED if (plan.folder / results.FAILED).is_file() else 0
 
 
 def stopped(why: str, plan: preflight.Plan, argv: list[str]) -> str:
     """The line a stopped sweep leaves (Ctrl-C, a worker killed): ``why``, the jobs finished,
     and the exact command that resumes the sweep."""
-    done = len(aggregate.finished_jobs(plan.folder))
+    done = len(results.finished_jobs(plan.folder))
     resume = cli.command("experiments.sweep", argv)
     return (
         f"{why}: {done} of {len(plan.jobs)} jobs finished in {plan.folder}; resume with: {resume}"

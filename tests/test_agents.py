@@ -31,8 +31,7 @@ def test_every_controller_maps_observations_into_the_action_space(name):
     env.reset(seed=0)
     controller = agents.make(name)
     controller.reset(seed=0)
-    if hasattr(controller, "attach"):  # a privileged controller reads env.scene()
-        controller.attach(env, 0)
+    controller.attach(env, 0)  # every project controller has it; orca reads env.scene()
     space, rng = env.action_space("sur_0"), np.random.default_rng(0)
     for _ in range(200):
         obs = env.observation_space("sur_0").sample()
@@ -257,3 +256,23 @@ def test_the_fuzzy_inspector_refuses_bad_input_before_plotting(args, words, tmp_
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert last.startswith("python -m agents.fuzzy: error: ") and words in last
     assert not list(tmp_path.iterdir())
+
+
+class Plain:
+    """A controller of the minimal protocol: ``reset`` and ``act``, no ``attach``."""
+
+    def reset(self, seed=None):
+        pass
+
+    def act(self, observation):
+        return np.zeros(2, np.float32)
+
+
+def test_attach_reaches_a_controller_that_declares_it_and_skips_one_that_does_not():
+    env = sandbox.parallel_env(scenario="multi", robots=2)
+    env.reset(seed=0)
+    orca = agents.make("orca")
+    agents.attach(orca, env, 1)
+    assert orca.env is env and orca.index == 1
+    agents.attach(Plain(), env, 0)  # no attach: nothing to call, no error
+    assert agents.base.Controller.attach(agents.make("fuzzy"), env, 0) is None

@@ -1,8 +1,13 @@
-"""The layers' boundaries: ``sandbox/`` imports neither ``agents`` nor ``experiments``, and
-``agents/`` not ``experiments``; the science of ``experiments/`` (episodes, metrics, tables,
-figures) imports nothing of the sweep's machinery; no file uses Hydra's private API;
-``experiments/`` sees the env only through its public surface (observations, infos,
-``env.scene()``, ``env.layout()``), and those views tell the truth."""
+"""The layers' boundaries and the rooms inside them.
+
+``sandbox/`` imports neither ``agents`` nor ``experiments``, and ``agents/`` not
+``experiments``; inside ``sandbox/`` the physics imports nothing of the sensing (the world
+steps, the sensors read it); the science of ``experiments/`` (``experiments/analysis``) imports
+nothing of the launching machinery; no folder holds more than 12 modules, and each sub-package
+says what lives in it; tests and benchmarks import their helpers without editing ``sys.path``,
+and no test module imports another; no file uses Hydra's private API; ``experiments/`` sees the
+env only through its public surface (observations, infos, ``env.scene()``, ``env.layout()``),
+and those views tell the truth."""
 
 from __future__ import annotations
 
@@ -21,23 +26,22 @@ from sandbox.physics.world import MOVER, OBSTACLE, ROBOT
 ROOT = Path(__file__).resolve().parent.parent
 EXPERIMENTS = ROOT / "experiments"
 
-SCIENCE = {
-    "episode",
-    "metrics",
-    "stats",
-    "tables",
-    "figures",
-    "figure_style",
-    "trajectory_figure",
-    "job",
-    "formats",
-    "progress",
+FORBIDDEN = {
+    "sandbox": {"agents", "experiments", "hydra_plugins", "integrations"},
+    "agents": {"experiments", "hydra_plugins", "integrations"},
+    "sandbox/physics": {"sandbox.sensing", "sandbox.scenarios", "sandbox.drawing", "sandbox.env"},
+    "sandbox/config": {"sandbox.physics", "sandbox.sensing", "sandbox.params", "sandbox.env"},
+    "experiments/analysis": {
+        "experiments.launching",
+        "experiments.learning",
+        *(f"experiments.{p.stem}" for p in EXPERIMENTS.glob("*.py") if p.stem != "__init__"),
+        "hydra",
+        "hydra_plugins",
+    },
 }
-"""The modules of ``experiments/`` that hold the study itself: plain functions the entry points
-and launchers call. They import each other, ``sandbox``, ``agents`` and libraries only."""
-
-BELOW = {"sandbox": {"agents", "experiments", "hydra_plugins"}, "agents": {"experiments"}}
-"""Each layer, and the higher ones it must not import."""
+"""Each folder, and the modules (with everything below them) it must not import: a layer never
+imports the ones above it; the physics never the sensing, nor the parts built on both; the
+science never the machinery that launches it, nor an entry point."""
 
 
 def imported(path: Path) -> set[str]:
@@ -51,40 +55,64 @@ def imported(path: Path) -> set[str]:
     return names
 
 
-@pytest.mark.parametrize("layer", sorted(BELOW))
-def test_a_layer_never_imports_the_ones_above_it(layer):
+def under(name: str, prefixes: set[str]) -> bool:
+    """Whether module ``name`` is one of ``prefixes`` or inside one."""
+    return any(name == p or name.startswith(f"{p}.") for p in prefixes)
+
+
+@pytest.mark.parametrize("folder", sorted(FORBIDDEN))
+def test_a_room_never_imports_what_it_must_not(folder):
     found = [
         f"{path.relative_to(ROOT)}: {name}"
-        for path in sorted((ROOT / layer).rglob("*.py"))
+        for path in sorted((ROOT / folder).rglob("*.py"))
         for name in imported(path)
-        if name.split(".")[0] in BELOW[layer]
+        if under(name, FORBIDDEN[folder])
     ]
-    assert not found, f"{layer}/ imports a higher layer:\n" + "\n".join(found)
+    assert not found, f"{folder}/ imports what it must not:\n" + "\n".join(found)
 
 
-def machinery(module: str) -> bool:
-    """Whether ``module`` is Hydra, a launcher, or a module of ``experiments/`` outside the
-    science: the pool, the entry points, their checks and Ctrl-C handling."""
-    top, _, rest = module.partition(".")
-    if top in ("hydra", "hydra_plugins"):
-        return True
-    return top == "experiments" and bool(rest) and rest.split(".")[0] not in SCIENCE
+def test_the_room_check_sees_a_physics_module_reading_the_sonar():
+    assert under("sandbox.sensing.sonar", FORBIDDEN["sandbox/physics"])
+    assert not under("sandbox.params", FORBIDDEN["sandbox/physics"])
+    assert under("experiments.sweep", FORBIDDEN["experiments/analysis"])
+    assert not under("experiments.analysis.stats", FORBIDDEN["experiments/analysis"])
 
 
-def test_the_science_imports_nothing_of_the_sweeps_machinery():
-    found = [
-        f"{name}.py: {module}"
-        for name in sorted(SCIENCE)
-        for module in imported(EXPERIMENTS / f"{name}.py")
-        if machinery(module)
-    ]
-    assert not found, "science modules import the scheduler:\n" + "\n".join(found)
+PACKAGES = ("sandbox", "experiments", "agents")
+
+
+def rooms() -> list[Path]:
+    """Every folder of the three layers that holds Python modules."""
+    return sorted({p.parent for top in PACKAGES for p in (ROOT / top).rglob("*.py")})
+
+
+@pytest.mark.parametrize("folder", rooms(), ids=lambda p: str(p.relative_to(ROOT)))
+def test_a_room_holds_at_most_twelve_modules_and_says_what_lives_there(folder):
+    modules = [p for p in folder.glob("*.py") if p.name != "__init__.py"]
+    assert len(modules) <= 12, f"{folder.relative_to(ROOT)} holds {len(modules)} modules"
+    init = folder / "__init__.py"
+    assert init.is_file() and ast.get_docstring(ast.parse(init.read_text())), init
+
+
+def test_tests_and_benchmarks_import_without_editing_the_path_and_no_test_imports_a_test():
+    found = []
+    for folder in ("tests", "benchmarks"):
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            text = path.read_text()
+            if re.search(r"\bsys\.path\.(insert|append|remove)\b", text):
+                found.append(f"{path.relative_to(ROOT)}: edits sys.path")
+            for name in imported(path):
+                if re.match(r"(tests\.)?test_", name):
+                    found.append(f"{path.relative_to(ROOT)}: imports {name}")
+    assert not found, "\n".join(found)
 
 
 def test_the_import_check_sees_what_a_module_imports_inside_a_function(tmp_path):
     module = tmp_path / "m.py"
-    module.write_text("def f():\n    from experiments.pool import fork_map\n    import agents\n")
-    assert {"experiments.pool", "agents"} <= imported(module)
+    module.write_text(
+        "def f():\n    from experiments.launching.pool import fork_map\n    import agents\n"
+    )
+    assert {"experiments.launching.pool", "agents"} <= imported(module)
 
 
 def test_no_tracked_file_uses_hydras_private_api():
@@ -116,7 +144,7 @@ and spec, the env's sonar parameters."""
 def test_experiments_never_reach_into_the_world():
     found = [
         f"{path.name}:{n}: {line.strip()}"
-        for path in sorted(EXPERIMENTS.glob("*.py"))
+        for path in sorted(EXPERIMENTS.rglob("*.py"))
         for n, line in enumerate(path.read_text().splitlines(), 1)
         if PRIVATE.search(line)
     ]

@@ -47,7 +47,7 @@ def test_the_training_benchmark_trains_with_the_trainers_config():
     pytest.importorskip("stable_baselines3")
     import sandbox
     from benchmarks import train_step
-    from experiments import job
+    from experiments.launching import job
 
     cfg = train_step.recipe()
     venv = sandbox.vec_env(cfg.n_envs, **job.env_kwargs(cfg))

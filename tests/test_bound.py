@@ -6,8 +6,10 @@ from __future__ import annotations
 import pytest
 from hydra import compose, initialize_config_module
 
-from experiments import bound, cli, job
-from experiments.episode import run_episode
+from experiments import bound
+from experiments.analysis import census
+from experiments.analysis.episode import run_episode
+from experiments.launching import cli, job
 
 
 def test_every_robot_episode_has_one_end_and_success_matches_the_rows():
@@ -16,9 +18,9 @@ def test_every_robot_episode_has_one_end_and_success_matches_the_rows():
     env = job.make_env(cfg)
     controllers = job.make_controllers(cfg, 4)
     for seed in (0, 1):
-        outcomes = bound.episode_outcomes(env, controllers, seed)
+        outcomes = census.episode_outcomes(env, controllers, seed)
         rows = run_episode(env, controllers, seed).rows
-        assert [kind for kind, *_ in outcomes if kind in bound.KINDS] == [k for k, *_ in outcomes]
+        assert [kind for kind, *_ in outcomes if kind in census.KINDS] == [k for k, *_ in outcomes]
         assert [k == "success" for k, *_ in outcomes] == [bool(r["success"]) for r in rows]
         assert [c for *_, c in outcomes] == [r["collisions"] for r in rows]
 

@@ -13,7 +13,7 @@ import sys
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import cli, job, preflight
+from experiments.launching import cli, job, preflight
 
 cli.register_resolvers()
 

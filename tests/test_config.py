@@ -11,7 +11,7 @@ from omegaconf import OmegaConf
 
 import agents
 import sandbox
-from experiments import job
+from experiments.launching import job
 from sandbox import params
 from sandbox.config.files import config_names, load_yaml
 from sandbox.config.rules import ConfigError

@@ -54,3 +54,18 @@ def test_a_snippet_runs_as_printed(code, tmp_path):
     assert done.returncode == 0, done.stderr[-2000:]
     for comment in re.findall(r"^print\(.*\)\s+# (True|False)\b", code, re.MULTILINE):
         assert done.stdout.split()[-1] == comment  # what the page says it prints
+
+
+def test_the_readmes_controller_loop_runs_with_every_controller_it_names(tmp_path):
+    text = (ROOT / "README.md").read_text()
+    loop = next(m.group(1) for m in BLOCK.finditer(text) if "agents.make(" in m.group(1))
+    named = re.search(r'agents\.make\("fuzzy"\).*# or ([a-z, ]+)', loop).group(1).split(", ")
+    assert "orca" in named
+    env = dict(os.environ, SDL_VIDEODRIVER="dummy", PYTHONPATH=str(ROOT))
+    for name in named:
+        code = loop.replace('agents.make("fuzzy")', f"agents.make({name!r})")
+        done = subprocess.run(
+            [sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+            timeout=300,
+        )  # fmt: skip
+        assert done.returncode == 0, f"{name}: {done.stderr[-2000:]}"

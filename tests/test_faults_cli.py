@@ -22,7 +22,9 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import aggregate, cli, formats, job, preflight, progress, sweep
+from experiments import sweep
+from experiments.analysis import formats, results
+from experiments.launching import aggregate, cli, job, preflight, progress
 from sandbox.config.rules import ConfigError
 from tests.helpers.commands import sweep as entry
 
@@ -128,9 +130,9 @@ def test_resuming_with_other_overrides_is_refused_naming_the_keys(tmp_path):
 def write_job(sweep_dir: Path, name: str, rows: pd.DataFrame) -> None:
     folder = sweep_dir / name
     (folder / ".hydra").mkdir(parents=True)
-    formats.write_csv(rows, folder / job.EPISODES)
-    (folder / job.TRAJECTORIES).write_bytes(b"")
-    formats.write_json({"fingerprint": name}, folder / job.DONE)
+    formats.write_csv(rows, folder / results.EPISODES)
+    (folder / results.TRAJECTORIES).write_bytes(b"")
+    formats.write_json({"fingerprint": name}, folder / results.DONE)
 
 
 def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monkeypatch):
@@ -139,13 +141,13 @@ def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monk
     )
     write_job(tmp_path, "seeds=10", rows)
     write_job(tmp_path, "seeds=5", rows)
-    monkeypatch.setattr(aggregate, "load_episodes", lambda path: {})
-    with pytest.raises(aggregate.DuplicateRows, match=r"2 rows repeat .*\['seeds=10', 'seeds=5'\]"):
-        aggregate.collect(tmp_path)
+    monkeypatch.setattr(results, "load_episodes", lambda path: {})
+    with pytest.raises(results.DuplicateRows, match=r"2 rows repeat .*\['seeds=10', 'seeds=5'\]"):
+        results.collect(tmp_path)
     config = OmegaConf.create({"hydra": {"sweep": {"dir": str(tmp_path)}}})
     aggregate.Aggregate().on_multirun_end(config)
-    assert "DuplicateRows" in json.loads((tmp_path / job.FAILED).read_text())["aggregate"]
-    assert not (tmp_path / job.EPISODES).exists()  # nothing pooled
+    assert "DuplicateRows" in json.loads((tmp_path / results.FAILED).read_text())["aggregate"]
+    assert not (tmp_path / results.EPISODES).exists()  # nothing pooled
 
 
 def test_a_ctrl_c_inside_a_compiled_kernel_is_not_a_job_failure(tmp_path, monkeypatch):
@@ -161,7 +163,7 @@ def test_a_ctrl_c_inside_a_compiled_kernel_is_not_a_job_failure(tmp_path, monkey
     cfg = OmegaConf.create({"seeds": 2, "seed_offset": 0, "agent": {"label": "fuzzy"}})
     with pytest.raises(KeyboardInterrupt):
         job.run_job(cfg, tmp_path, "a_job")
-    assert not (tmp_path / job.FAILED).exists()
+    assert not (tmp_path / results.FAILED).exists()
 
 
 def test_a_long_episode_still_logs_progress_every_few_seconds(caplog):

@@ -11,8 +11,8 @@ from matplotlib.figure import Figure
 
 import agents
 import sandbox
-from experiments import figure_style, figures, tables, trajectory_figure
-from experiments.episode import run_episode
+from experiments.analysis import figure_style, figures, tables, trajectory_figure
+from experiments.analysis.episode import run_episode
 
 SEEDS = (0, 1, 2)
 AGENTS = ("fuzzy", "basic")

@@ -14,7 +14,7 @@ import pytest
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
-from experiments import interrupts, pool
+from experiments.launching import interrupts, pool
 
 
 @pytest.fixture(autouse=True)

@@ -11,7 +11,8 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import cli, leaderboard
+from experiments import leaderboard
+from experiments.launching import cli
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from experiments.metrics import (
+from experiments.analysis.metrics import (
     REACHED_ONLY,
     Trajectory,
     cross_track_series,

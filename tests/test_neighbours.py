@@ -12,7 +12,7 @@ from pettingzoo.test import parallel_api_test
 
 import agents
 import sandbox
-from experiments.episode import run_episode
+from experiments.analysis.episode import run_episode
 from sandbox import contract
 from sandbox.sensing.neighbours import track
 

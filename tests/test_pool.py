@@ -16,7 +16,7 @@ from hydra_plugins.hydra_joblib_launcher.joblib_launcher import JoblibLauncher
 from joblib import cpu_count
 from omegaconf import OmegaConf
 
-from experiments import pool, preflight
+from experiments.launching import pool, preflight
 from experiments.sweep import alive
 from hydra_plugins.sur_launcher.forked_launcher import ForkedLauncher
 
@@ -107,7 +107,7 @@ def test_workers_die_with_the_main_process(tmp_path):
         f"""
         import os, time
         from pathlib import Path
-        from experiments import pool
+        from experiments.launching import pool
         def work(n):
             (Path({str(tmp_path)!r}) / str(os.getpid())).touch()
             time.sleep(120)

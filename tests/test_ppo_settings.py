@@ -1,5 +1,5 @@
-"""The learner's hyperparameters (experiments.ppo_settings): the shipped file passes as written,
-and every value SB3 would take without a word but train on NaN with is a one-line error."""
+"""The learner's hyperparameters (experiments.learning.ppo_settings): the shipped file passes as
+written, and every value SB3 would take without a word but train on NaN with is a one-line error."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
-from experiments.ppo_settings import ppo_settings
+from experiments.learning.ppo_settings import ppo_settings
 from sandbox.config.rules import ConfigError
 
 PPO_YAML = OmegaConf.load(Path(__file__).resolve().parents[1] / "conf" / "train" / "ppo.yaml")

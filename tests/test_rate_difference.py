@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from experiments.rate_difference import rate_differences
+from experiments.analysis.tables import rate_differences
 
 
 def rows(agent: str, successes_per_seed: list[list[int]]) -> list[dict]:

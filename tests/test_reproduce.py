@@ -11,7 +11,8 @@ import sys
 import pandas as pd
 import pytest
 
-from experiments import report, reproduce
+from experiments import reproduce
+from experiments.analysis import report
 
 TINY = ("seeds=2", "env.max_time_s=20", "hydra/launcher=basic")
 ENV = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}

@@ -10,7 +10,7 @@ import pytest
 
 import agents
 import sandbox
-from experiments.episode import run_episode
+from experiments.analysis.episode import run_episode
 from sandbox.config.files import load_yaml
 
 

@@ -11,7 +11,7 @@ import pytest
 
 import agents
 import sandbox
-from experiments.episode import run_episode
+from experiments.analysis.episode import run_episode
 from sandbox import contract
 from sandbox.config.rules import ConfigError
 from sandbox.scene import Scene

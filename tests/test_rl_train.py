@@ -137,7 +137,7 @@ def test_a_run_continues_from_the_learners_state_of_another(checkpoint, tmp_path
     from omegaconf import OmegaConf
 
     import sandbox
-    from experiments.train import load_trainer, make_model
+    from experiments.learning.ppo import load_trainer, make_model
 
     cfg = OmegaConf.load(checkpoint / "config.yaml")
     fresh, venv = make_model(cfg, sandbox.vec_env(1, scenario="multi", robots=4), seed=9)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from experiments.job import CONDITION
+from experiments.launching.job import CONDITION
 
 
 def run(cwd: Path, *args: str, **env: str) -> subprocess.CompletedProcess:

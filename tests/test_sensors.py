@@ -14,7 +14,7 @@ from pettingzoo.test import api_test, parallel_api_test
 
 import agents
 import sandbox
-from experiments import job
+from experiments.launching import job
 from sandbox import contract
 from sandbox.config.files import config_names, load_yaml
 from sandbox.config.rules import ConfigError

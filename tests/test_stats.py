@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats as sp
 
-from experiments import stats
+from experiments.analysis import stats
 
 pytestmark = pytest.mark.filterwarnings("error")
 

@@ -15,11 +15,12 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from experiments import job, preflight, progress, tables
 from experiments import sweep as sweep_module
-from experiments.job import CONDITION
-from experiments.metrics import Trajectory, episode_metrics
-from experiments.tables import IDENTITY
+from experiments.analysis import tables
+from experiments.analysis.metrics import Trajectory, episode_metrics
+from experiments.analysis.tables import IDENTITY
+from experiments.launching import job, preflight, progress
+from experiments.launching.job import CONDITION
 from sandbox.config.files import config_names
 from sandbox.config.rules import ConfigError
 from tests.helpers.commands import sweep

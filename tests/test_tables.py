@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from scipy import stats as sp
 
-from experiments import formats, stats, tables
+from experiments.analysis import formats, stats, tables
 
 pytestmark = pytest.mark.filterwarnings("error")
 

@@ -1,7 +1,7 @@
 # Where results go and how jobs are named, shared by every entry point.
 # Results live under the results root: $SUR_RESULTS, else ./results of the working directory
 # (resolved once, in the main process, to an absolute path). `${run_id:}` tells apart two
-# runs started in the same second (the process id). See experiments/preflight.py for the resolvers.
+# runs started in the same second (the process id). See experiments/launching/preflight.py for the resolvers.
 run:                             # one run (experiments.run)
   dir: ${results_root:}/${name}/${now:%Y-%m-%d_%H-%M-%S}_${run_id:}
 sweep:                           # one sweep; hydra.sweep.dir=<an existing one> resumes it
@@ -15,7 +15,7 @@ job:
         - experiment
 callbacks:
   latest:                        # <results root>/latest -> the newest run or sweep folder
-    _target_: experiments.aggregate.LatestLink
+    _target_: experiments.launching.aggregate.LatestLink
     link: ${results_root:}/latest
 job_logging:                     # a job's log lines, on the terminal and in <job folder>/<name>.log
   formatters:

@@ -1,4 +1,4 @@
-# A heading compass (sandbox/compass.py): the robot's heading psi as (cos psi, sin psi), two
+# A heading compass (sandbox/sensing/compass.py): the robot's heading psi as (cos psi, sin psi), two
 # observation fields after the default ones. Carry it with sensor=[sonar,compass].
 compass:
   _target_: sandbox.sensing.compass.Compass

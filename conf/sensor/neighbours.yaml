@@ -1,4 +1,4 @@
-# A neighbour tracker (sandbox/neighbours.py): the nearest other robots and movers in the robot's
+# A neighbour tracker (sandbox/sensing/neighbours.py): the nearest other robots and movers in the robot's
 # body frame, five fields per slot (present, dx, dy, dvx, dvy) after observation index 8 (and
 # after the sensors listed before it). Carry it with sensor=[sonar,neighbours]. More than the
 # paper's robot knows: it sees what comes from behind.

@@ -2,8 +2,8 @@
 
 With ``hydra/launcher=forked`` each job runs as Hydra's basic launcher runs it (its config
 composed, then ``run_job``) in one of ``n_jobs`` processes forked once the sweep's checks have
-run (``experiments.pool.fork_map``): a worker starts with every module, kernel and config the
-main process holds, and takes the next job when it ends one. Where the platform does not fork
+run (``experiments.launching.pool.fork_map``): a worker starts with every module, kernel and config
+the main process holds, and takes the next job when it ends one. Where the platform does not fork
 (not Linux), Hydra's joblib launcher runs the jobs. Hydra's plugin scan imports this module in
 every Hydra process, so the project's own modules are imported only when the launcher runs.
 """
@@ -39,7 +39,7 @@ class ForkedLauncher(Launcher):
     def launch(
         self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int
     ) -> Sequence[JobReturn]:
-        from experiments import pool
+        from experiments.launching import pool
 
         workers = min(pool.cores(self.n_jobs), len(job_overrides))
         if workers > 1 and not pool.FORKS:

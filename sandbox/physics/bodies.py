@@ -96,7 +96,7 @@ class BodyStates:
             raise RuntimeError(
                 f"pymunk {pymunk.version}: pymunk.batch changed its body order, its record layout "
                 "or where it writes, or the space lets bodies sleep; "
-                "run forcing='python' or update sandbox/bodies.py"
+                "run forcing='python' or update sandbox/physics/bodies.py"
             )
 
     def _writes(self, body: pymunk.Body) -> bool:

@@ -2,7 +2,7 @@
 
 It does in one compiled pass what a dozen small numpy operations would do, which matters for
 an env step that should cost little more than the world step beneath it. The kernel computes
-the sonar's beams, as ``World.readings`` holds them, then ``NAVIGATION``, and writes each value
+the sonar's beams, as ``Rig.readings`` holds them, then ``NAVIGATION``, and writes each value
 to the column the env's layout gives its field (``columns``, passed in as data so that a
 compiled, cached kernel never holds a stale layout; ``COLUMNS`` for the default sensors). The
 other sensors' fields (``sandbox.sensing.sensors``) are copied in by the env after it.

@@ -2,7 +2,7 @@
 
 Input is the episode frame, one row per robot-episode: condition keys (by default those of
 ``DEFAULT_KEYS`` present in the frame), ``agent``, ``seed``, ``robot`` and the metric columns of
-``experiments.metrics``. Boolean columns (``success``, ``reached``) are rates; every other
+``experiments.analysis.metrics``. Boolean columns (``success``, ``reached``) are rates; every other
 numeric column is a metric. Metrics in ``metrics.REACHED_ONLY`` (time and path) are taken over
 the robots that reached their target, because time to target is undefined for a robot that
 never arrived; clearance, collisions and the rates are taken over all robots.
@@ -19,8 +19,8 @@ from collections.abc import Collection, Iterator, Sequence
 import numpy as np
 import pandas as pd
 
-from experiments import stats
-from experiments.metrics import REACHED_ONLY, safe_ratio
+from experiments.analysis import stats
+from experiments.analysis.metrics import REACHED_ONLY, safe_ratio
 
 DEFAULT_KEYS = ("scenario", "obstacles", "obstacle_speed", "robots", "noise", "reading", "variant")
 """Columns that define a condition of the sweep, in table order."""
@@ -320,3 +320,37 @@ def verdict(
 def _blank(value: object) -> bool:
     """True for a missing key value (NaN, None or an empty string, as a CSV reads it back)."""
     return value is None or value == "" or (isinstance(value, float) and math.isnan(value))
+
+
+def rate_differences(
+    episodes: pd.DataFrame, reference: str = "fuzzy", rate: str = "success"
+) -> pd.DataFrame:
+    """Per condition and agent: n seeds, both rates, their difference and its paired CI.
+
+    The robots of one episode share a world and meet each other, so the CI resamples whole
+    seeds: for each seed, the agent's rate over its robots minus the reference's on the same
+    seed (same layout), and the 95 % BCa bootstrap CI of the mean of those differences.
+    """
+    keys = condition_keys(episodes)
+    rows = []
+    for condition, group in episodes.groupby(keys, sort=True, dropna=False):
+        per_seed = group.groupby(["agent", "seed"])[rate].mean().unstack("agent")
+        if reference not in per_seed:
+            continue
+        for agent in sorted(set(per_seed) - {reference}):
+            pair = per_seed[[agent, reference]].dropna()
+            difference = pair[agent] - pair[reference]
+            low, high = stats.bootstrap_ci(difference.to_numpy())
+            rows.append(
+                {
+                    **dict(zip(keys, condition, strict=True)),
+                    "agent": agent,
+                    "seeds": len(pair),
+                    f"{rate}_agent": pair[agent].mean(),
+                    f"{rate}_{reference}": pair[reference].mean(),
+                    "difference": difference.mean(),
+                    "ci_low": low,
+                    "ci_high": high,
+                }
+            )
+    return pd.DataFrame(rows)

@@ -2,8 +2,8 @@
 
 It steps a PettingZoo env with one controller per robot, records each robot's trajectory until
 that robot's own end (arrival, or the time limit), and turns each into a metric row
-(``experiments.metrics``). Controller seeds derive from the episode seed, so a row depends on
-nothing but the config and the seed.
+(``experiments.analysis.metrics``). Controller seeds derive from the episode seed, so a row depends
+on nothing but the config and the seed.
 
 The loop sees the world only through the env's public views (``sandbox.scene``): ``env.scene()``
 after every control step gives poses, the clearances to obstacles (static ones, movers, other
@@ -14,14 +14,14 @@ the episode's fixed geometry. ``pass_side`` is read from the recorded tracks aft
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from agents.base import act_all
-from experiments.metrics import Trajectory, episode_metrics, pass_side
+from agents.base import act_all, attach
+from experiments.analysis.metrics import Trajectory, episode_metrics, pass_side
 
 
 @dataclasses.dataclass
@@ -91,17 +91,29 @@ def controller_seed(seed: int, robot: int) -> int:
     return seed * 1009 + robot
 
 
-def run_episode(env, controllers: Sequence, seed: int, frames: list | None = None) -> Episode:
+Watch = Callable[[Any, list[int], dict[str, dict]], None]
+"""What ``run_episode`` calls after every step: ``watch(env, stepped, infos)``, with the indices
+of the robots that stepped and their infos; a reader of the episode as it runs (the census of
+``experiments.analysis.census`` is one)."""
+
+
+def run_episode(
+    env,
+    controllers: Sequence,
+    seed: int,
+    frames: list | None = None,
+    watch: Watch | None = None,
+) -> Episode:
     """Run one episode of ``env`` with ``controllers[i]`` driving robot i.
 
     With ``frames`` (a list, or a ``sandbox.drawing.record.Frames``) and an env made with
-    ``render_mode="rgb_array"``, every frame is appended to it.
+    ``render_mode="rgb_array"``, every frame is appended to it; with ``watch``, it is called
+    after every step (``Watch``).
     """
     obs, infos = env.reset(seed=seed)
     for i, controller in enumerate(controllers):
         controller.reset(controller_seed(seed, i))
-        if hasattr(controller, "attach"):  # a privileged controller reads env.scene()
-            controller.attach(env, i)
+        attach(controller, env, i)  # a privileged controller reads env.scene()
     agents = list(env.possible_agents)
     layout = env.layout()
     samples: list[list[tuple]] = [[] for _ in agents]
@@ -132,6 +144,8 @@ def run_episode(env, controllers: Sequence, seed: int, frames: list | None = Non
             last_info[agent] = infos[agent]
         now = record(index)
         movers.append(now.mover_positions)
+        if watch is not None:
+            watch(env, index, infos)
         if frames is not None:
             frames.append(env.render())
 

@@ -34,8 +34,8 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from experiments.episode import Geometry
-from experiments.figure_style import (
+from experiments.analysis.episode import Geometry
+from experiments.analysis.figure_style import (
     PAGE_WIDTH_IN,
     STYLE,
     agent_colours,
@@ -43,9 +43,9 @@ from experiments.figure_style import (
     condition_label,
     wrapped,
 )
-from experiments.metrics import Trajectory, cross_track_series
-from experiments.tables import condition_keys
-from experiments.trajectory_figure import trajectory_figure
+from experiments.analysis.metrics import Trajectory, cross_track_series
+from experiments.analysis.tables import condition_keys
+from experiments.analysis.trajectory_figure import trajectory_figure
 
 PNG_METADATA = {"Software": None}
 PDF_METADATA = {"CreationDate": None, "Creator": None, "Producer": None}

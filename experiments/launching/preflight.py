@@ -22,7 +22,7 @@ from hydra.errors import HydraException
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from experiments import cli, interrupts
+from experiments.launching import cli, interrupts
 from sandbox.config.rules import ConfigError
 
 CONFIG_MODULE = "conf"
@@ -120,6 +120,16 @@ def master_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
         return _master(config_name, parsed)
 
 
+def job_config(config_name: str, overrides: Sequence[str]) -> DictConfig:
+    """One job's config of ``config_name`` with ``overrides``, without the ``hydra`` node: what
+    a job's ``check`` and its run see, for an entry point that runs in this process without
+    Hydra's launcher (``experiments.bound``)."""
+    from hydra import initialize_config_module
+
+    with interrupts.held(), initialize_config_module(CONFIG_MODULE, version_base="1.3"):
+        return _composed(config_name, list(overrides), (), {})
+
+
 def value_keys(master: DictConfig) -> set[str]:
     """The top-level keys of ``master`` that hold values (``seeds``, ``part``), not a config
     group's node (``agent``): setting one on a composed config is what composing with its
@@ -189,7 +199,7 @@ def _checked(cfg: DictConfig, job: list[str], check, multirun: bool) -> DictConf
 def _check_launcher(master: DictConfig) -> None:
     """The forked or joblib launcher's ``n_jobs``: a whole number >= 1, or -1 for one worker
     per core."""
-    from experiments.pool import PARALLEL_LAUNCHERS, valid_n_jobs
+    from experiments.launching.pool import PARALLEL_LAUNCHERS, valid_n_jobs
 
     n_jobs = master.hydra.launcher.get("n_jobs")
     parallel = master.hydra.runtime.choices.get("hydra/launcher") in PARALLEL_LAUNCHERS

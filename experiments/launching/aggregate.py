@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import json
 import logging
 import os
 import sys
@@ -27,10 +26,11 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import formats, interrupts, job, pool, progress, tables
-from experiments.cli import first_line
-from experiments.episode import load_episodes
-from experiments.preflight import grid
+from experiments.analysis import formats, tables
+from experiments.analysis.results import EPISODES, FAILED, collect
+from experiments.launching import interrupts, pool, progress
+from experiments.launching.cli import first_line
+from experiments.launching.preflight import grid
 
 log = logging.getLogger(__name__)
 
@@ -81,52 +81,6 @@ class Outcome:
     verdicts: list[str]
 
 
-def job_folders(sweep_dir: Path) -> list[Path]:
-    """Every job folder of a sweep: those Hydra gave a ``.hydra`` folder, in sorted order."""
-    return sorted(p.parent for p in sweep_dir.rglob(".hydra") if p.parent != sweep_dir)
-
-
-def finished_jobs(sweep_dir: Path) -> list[Path]:
-    """The job folders of a sweep that hold a finished job."""
-    return [f for f in job_folders(sweep_dir) if (f / job.DONE).is_file()]
-
-
-class DuplicateRows(ValueError):
-    """Two job folders of one sweep hold rows of the same condition, agent, seed and robot."""
-
-
-def check_unique(episodes: pd.DataFrame) -> None:
-    """Raise ``DuplicateRows`` if any (condition, agent, seed, robot) appears twice."""
-    keys = [*job.CONDITION, *tables.IDENTITY]
-    twice = episodes[episodes.duplicated(keys, keep=False)]
-    if not twice.empty:
-        raise DuplicateRows(
-            f"{len(twice)} rows repeat a (condition, agent, seed, robot), in jobs "
-            f"{sorted(twice['job'].unique())}: the folder holds two runs with different "
-            "overrides; nothing was pooled"
-        )
-
-
-def collect(sweep_dir: Path) -> tuple[pd.DataFrame, dict[str, Any], dict[str, str]]:
-    """The sweep's rows (with a ``job`` column, the job folder's path in the sweep), scenes and
-    trajectories by ``"<job>/<agent>/<seed>"``, and the jobs that failed or never finished."""
-    frames, scenes, failed = [], {}, {}
-    for folder in job_folders(sweep_dir):
-        name = folder.relative_to(sweep_dir).as_posix()
-        if (folder / job.DONE).is_file() and (folder / job.EPISODES).is_file():
-            frames.append(pd.read_csv(folder / job.EPISODES).assign(job=name))
-            stored = load_episodes(folder / job.TRAJECTORIES)
-            scenes.update({f"{name}/{key}": value for key, value in stored.items()})
-        elif (folder / job.FAILED).is_file():
-            failed[name] = json.loads((folder / job.FAILED).read_text())["error"]
-        else:
-            failed[name] = "did not finish (no episodes.csv, no failed.json)"
-    episodes = job.sort_rows(pd.concat(frames, ignore_index=True)) if frames else pd.DataFrame()
-    if not episodes.empty:
-        check_unique(episodes)
-    return episodes, scenes, failed
-
-
 def write_table(frame: pd.DataFrame, stem: Path, shown: pd.DataFrame | None = None) -> None:
     """``frame`` as ``<stem>.csv``, and ``shown`` (default: ``frame``) as ``.md`` and ``.tex``."""
     formats.write_csv(frame, stem.with_suffix(".csv"))
@@ -142,10 +96,10 @@ def figures(
     scenes,
     workers: int = 1,
 ) -> None:
-    """The figures of ``experiments.figures`` in ``folder/figures``, drawn by ``workers``
+    """The figures of ``experiments.analysis.figures`` in ``folder/figures``, drawn by ``workers``
     forked processes (``pool.fork_map``); a warning if they fail."""
     try:
-        from experiments.figures import make_figures
+        from experiments.analysis.figures import make_figures
 
         map_all = functools.partial(pool.fork_map, workers=workers)
         make_figures(folder, episodes, summary, scenes, map_all)
@@ -166,7 +120,7 @@ def aggregate(
     verdicts: list[str] = []
     if not episodes.empty:
         rows = episodes.drop(columns="job")
-        formats.write_csv(rows, sweep_dir / job.EPISODES)
+        formats.write_csv(rows, sweep_dir / EPISODES)
         summary = tables.summary(rows)
         comparison = tables.comparison(rows, reference=reference, correction=correction)
         verdicts = tables.verdict(comparison)
@@ -174,7 +128,7 @@ def aggregate(
         write_table(comparison, sweep_dir / "comparison")
         (sweep_dir / "verdict.txt").write_text("".join(f"{line}\n" for line in verdicts))
         figures(sweep_dir, episodes, summary, scenes, workers)
-    marker = sweep_dir / job.FAILED
+    marker = sweep_dir / FAILED
     if failed:
         formats.write_json(failed, marker)
     else:
@@ -215,7 +169,7 @@ class Aggregate(Callback):
                 self.finish(sweep_dir, pool.workers(config))
         except Exception as error:  # recorded for the exit status, said in one line
             message = f"{type(error).__name__}: {first_line(error)}"
-            formats.write_json({"aggregate": message}, sweep_dir / job.FAILED)
+            formats.write_json({"aggregate": message}, sweep_dir / FAILED)
             print(f"error: the tables were not written: {message}", file=sys.stderr, flush=True)
 
     def finish(self, sweep_dir: Path, workers: int = 1) -> Outcome:

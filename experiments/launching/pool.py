@@ -25,7 +25,7 @@ from typing import Any, TypeVar
 
 from omegaconf import DictConfig, OmegaConf
 
-from experiments import interrupts
+from experiments.launching import interrupts
 
 T = TypeVar("T")
 R = TypeVar("R")

@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from experiments import aggregate, formats, stats
-from experiments.metrics import REACHED_ONLY, trajectory_deviation_m
+from experiments.analysis import formats, results, stats
+from experiments.analysis.metrics import REACHED_ONLY, trajectory_deviation_m
 from sandbox.config.files import load_yaml
 from sandbox.config.rules import ConfigError
 from sandbox.params import robot_params, sonar_params
@@ -159,7 +159,7 @@ def sim_vs_real(folder: Path) -> pd.DataFrame:
     """Per reading, scenario, agent and seed: the largest distance between the ideal-sonar,
     still-water run and the noisy-sonar, 0.5 cm/s-current run (``sim_vs_real_dev_m``, paths
     aligned by arc length), its share of the straight line, and the real run's cross-track."""
-    episodes, scenes, _ = aggregate.collect(folder)
+    episodes, scenes, _ = results.collect(folder)
     if episodes.empty:
         return pd.DataFrame()
     episodes = episodes.assign(reading=episodes["reading"].fillna(""))
@@ -443,7 +443,7 @@ def _failed(top: Path, parts: dict[str, list[str]]) -> list[str]:
         if not (top / name).is_dir():
             lines.append(f"- part `{name}`: did not run")
             continue
-        _, _, failed = aggregate.collect(top / name)
+        _, _, failed = results.collect(top / name)
         lines += [f"- `{name}/{job}`: {error}" for job, error in failed.items()]
     return lines
 
@@ -492,8 +492,8 @@ def _figures(top: Path, ablation: pd.DataFrame, readings: list[str]) -> None:
     """``figures/path_time`` of the front and side experiments under ``readings``."""
     import matplotlib as mpl
 
-    from experiments.figure_style import STYLE
-    from experiments.figures import path_time_figure, save
+    from experiments.analysis.figure_style import STYLE
+    from experiments.analysis.figures import path_time_figure, save
 
     shown = ablation[ablation["reading"].isin(readings)] if not ablation.empty else ablation
     if shown.empty:

@@ -3,9 +3,9 @@
 The kernels are compiled with ``cache=True``: the first process that calls one compiles it and
 writes it beside its module (``__pycache__``), later processes load it in milliseconds. Without
 a warm-up, a fresh clone's first sweep compiles everything in each of its parallel workers at
-once. ``make install`` runs ``python -m experiments.warmup``: short episodes of the world with 1 and
-3 robots and every controller on observations of the env's layout, which reach every kernel of
-a sweep with a sweep's argument types.
+once. ``make install`` runs ``python -m experiments.launching.warmup``: short episodes of the world
+with 1 and 3 robots and every controller on observations of the env's layout, which reach every
+kernel of a sweep with a sweep's argument types.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def warm_world() -> None:
     tracker too."""
     import agents
     import sandbox
-    from experiments.episode import run_episode
+    from experiments.analysis.episode import run_episode
 
     for robots in (1, 3):
         env = sandbox.parallel_env(

@@ -5,7 +5,7 @@ top-level overrides), builds the environment and one controller per robot, and r
 ``seeds`` episodes with seeds ``seed_offset + k`` (with ``chunk``, a job runs only its
 ``part`` of them: the rows are the same, gathered from more jobs). Each robot-episode is one
 row: the condition keys as measured in the world (``CONDITION``), then ``agent`` (its label),
-``seed``, ``robot`` and the metric columns of ``experiments.metrics``.
+``seed``, ``robot`` and the metric columns of ``experiments.analysis.metrics``.
 
 Everything reaches the environment as Hydra composed it, and no config file is read again:
 the scenario (``conf/scenario/<name>.yaml``, which carries its own ``name``, with any
@@ -39,11 +39,12 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
-from experiments import progress
-from experiments.episode import Episode, run_episode, save_episodes
-from experiments.formats import write_atomic, write_csv, write_json
-from experiments.stats import CORRECTIONS
-from experiments.tables import DEFAULT_KEYS, IDENTITY
+from experiments.analysis.episode import Episode, run_episode, save_episodes
+from experiments.analysis.formats import write_atomic, write_csv, write_json
+from experiments.analysis.results import DONE, EPISODES, FAILED, TRAJECTORIES, sort_rows
+from experiments.analysis.stats import CORRECTIONS
+from experiments.analysis.tables import DEFAULT_KEYS
+from experiments.launching import progress
 from sandbox.config.rules import ConfigError, Rule
 from sandbox.scenarios.builders import OVERRIDES
 
@@ -94,10 +95,6 @@ def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
     ``agent.*`` overrides (``fuzzy[table=printed]``)."""
     own = split_overrides(overrides)[0]
     return f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
-
-
-EPISODES, TRAJECTORIES, DONE, FAILED = "episodes.csv", "trajectories.npz", "job.json", "failed.json"
-"""A job folder's files."""
 
 
 def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
@@ -251,11 +248,6 @@ def run_episodes(
     finally:
         env.close()
     return sort_rows(pd.DataFrame(rows)), episodes
-
-
-def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
-    """Rows in condition, agent, seed, robot order: the same table whatever ran it, and when."""
-    return frame.sort_values([*CONDITION, *IDENTITY], kind="stable", ignore_index=True)
 
 
 def fingerprint(cfg: DictConfig) -> str:

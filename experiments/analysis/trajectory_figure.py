@@ -12,8 +12,8 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle
 
-from experiments.episode import Geometry
-from experiments.figure_style import (
+from experiments.analysis.episode import Geometry
+from experiments.analysis.figure_style import (
     COLUMN_WIDTH_IN,
     MOVER,
     OBSTACLE,
@@ -23,7 +23,7 @@ from experiments.figure_style import (
     value_text,
     wrapped,
 )
-from experiments.metrics import wrap_angle
+from experiments.analysis.metrics import wrap_angle
 
 LAYOUT_TOLERANCE_M = 0.05
 """Scenes whose geometry differs by at most this (m) have the same layout: the paper scenarios'
