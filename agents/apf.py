@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.base import valid_observation
 from agents.guidance import CRUISE, GuidanceController
 from sandbox import contract
 from sandbox.config.rules import Rule, checked
@@ -70,7 +71,7 @@ class PotentialFieldController(GuidanceController):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Fly along the sum of the pull to the target and the pushes from the echoes."""
-        obs = observation
+        obs = valid_observation(observation)
         alpha = float(obs[contract.ALPHA])
         fx, fy = self.attraction * math.cos(alpha), self.attraction * math.sin(alpha)
         d = np.maximum(self.sonar(obs), 1e-3)

@@ -11,8 +11,11 @@ not have ``attach`` (``attach`` below calls it only where it exists).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
+
+from sandbox import contract
 
 
 class Controller:
@@ -38,6 +41,32 @@ class Controller:
         ).reshape(-1, 2)
 
 
+def valid_observation(observations: Any, rows: int | None = None) -> np.ndarray:
+    """``observations`` as a float array (of their own float type, else float64): one robot's,
+    shape (9,) or longer, or with ``rows`` that many robots', (rows, 9 or more). A one-line
+    ``ValueError`` naming what is wrong when they are not numbers, too short, or hold a NaN or
+    an infinity (the env never gives one)."""
+    try:
+        array = np.asarray(observations)
+        if not np.issubdtype(array.dtype, np.floating):  # an env's float32 stays as it is
+            array = array.astype(np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"observation {observations!r:.60} must be numbers, shape ({contract.OBS_SIZE},) "
+            "or longer"
+        ) from None
+    shape = (contract.OBS_SIZE,) if rows is None else (rows, contract.OBS_SIZE)
+    if array.ndim != len(shape) or array.shape[:-1] != shape[:-1] or array.shape[-1] < shape[-1]:
+        raise ValueError(
+            f"observation of shape {array.shape} must have shape {shape} or longer rows"
+        )
+    if not np.isfinite(array).all():
+        bad = tuple(np.argwhere(~np.isfinite(array))[0].tolist())
+        where = bad[0] if len(bad) == 1 else bad
+        raise ValueError(f"observation holds {array[bad]} at index {where}: must be finite")
+    return array
+
+
 def attach(controller, env, index: int) -> None:
     """``controller.attach(env, index)``, for a controller of the protocol's optional method
     (every ``Controller`` has it; a plain class with ``reset`` and ``act`` may not)."""
@@ -55,7 +84,12 @@ def act_all(controllers: Sequence, observations: np.ndarray) -> np.ndarray:
 
     Returns:
         The actions, float32 of shape (len(controllers), 2).
+
+    Raises:
+        ValueError: observations that are not numbers, too short, or not finite
+            (``valid_observation``).
     """
+    observations = valid_observation(observations, len(controllers))
     actions = np.zeros((len(controllers), 2), dtype=np.float32)
     groups: dict[type, list[int]] = {}
     for i, c in enumerate(controllers):

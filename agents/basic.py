@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.base import valid_observation
 from agents.guidance import CRUISE, GuidanceController, safety_distances_m
 from sandbox import contract
 from sandbox.config.rules import ConfigError, Rule, checked
@@ -102,7 +103,7 @@ class BasicController(GuidanceController):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Go for the target; while a beam is inside its threshold, turn from the nearer side."""
-        obs = observation
+        obs = valid_observation(observation)
         readings = self.sonar(obs)
         if not self.avoiding(readings):
             return self.pilot.command(float(obs[contract.ALPHA]), self.cruise_speed, obs)

@@ -5,8 +5,9 @@ A checkpoint is a folder of three files that anyone can send and anyone can load
 - ``checkpoint.json``: the metadata, and what the network is (``policy``: the observation size,
   the hidden layer widths, the activation, the action size), how observations were normalised
   (``normalization``: ``clip_obs`` and ``epsilon``; ``normalize_obs`` and the physical
-  ``obs_scale``), what it was trained on (scenario, robots, sensors' observation fields, seed,
-  agent-steps).
+  ``obs_scale``), what it was trained on (scenario, robots, seed, agent-steps; ``sensors``, the
+  ``conf/sensor`` selection with its parameters, and the ``observation_fields`` they gave), so
+  that ``agent=learned checkpoint=<folder>`` needs nothing else of the env.
 - ``policy.pt``: the actor's weights, a ``torch.save`` of a plain state dict of tensors, read
   back with ``torch.load(..., weights_only=True)``, which refuses any pickled object.
 - ``normalization.npz``: the running observation mean and variance, float arrays, read with
@@ -22,8 +23,6 @@ from __future__ import annotations
 
 import json
 import math
-import pickle
-import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -86,6 +85,16 @@ def save(folder: Path, spec: dict, weights: dict, mean, var, meta: dict[str, Any
     (folder / META).write_text(text + "\n")
 
 
+def metadata(folder: str | Path) -> dict[str, Any] | None:
+    """``checkpoint.json`` of ``folder`` as a dict, or None when it is missing or not a JSON
+    object (``load`` says why, in one line)."""
+    try:
+        meta = json.loads((Path(folder) / META).read_text())
+    except (OSError, UnicodeDecodeError, ValueError):
+        return None
+    return meta if isinstance(meta, dict) else None
+
+
 def load(folder: str | Path) -> tuple[Any, dict[str, np.ndarray], dict[str, Any]]:
     """The actor (a torch module, in eval mode), the observation statistics (``mean``,
     ``var``) and the metadata of a checkpoint folder.
@@ -122,10 +131,10 @@ def load(folder: str | Path) -> tuple[Any, dict[str, np.ndarray], dict[str, Any]
         raise ConfigError(f"{where}: {META}'s policy is not a network ({error!r})") from None
     try:
         weights = torch.load(path / WEIGHTS, map_location="cpu", weights_only=True)
-    except (pickle.UnpicklingError, RuntimeError, EOFError, zipfile.BadZipFile) as error:
+    except Exception as error:  # a pickle payload, or a cut or garbage file: whatever torch raises
         raise ConfigError(
-            f"{where}: {WEIGHTS} refused: torch.load(weights_only=True) found more than plain "
-            f"tensors in it ({type(error).__name__})"
+            f"{where}: {WEIGHTS} refused: torch.load(weights_only=True) cannot read it as plain "
+            f"tensors (cut, garbage or a pickle payload; {type(error).__name__})"
         ) from None
     try:
         actor.load_state_dict(weights)
@@ -138,14 +147,16 @@ def load(folder: str | Path) -> tuple[Any, dict[str, np.ndarray], dict[str, Any]
     try:
         with np.load(path / NORMALIZATION, allow_pickle=False) as data:
             stats = {key: np.asarray(data[key], np.float64) for key in ("mean", "var")}
-    except (ValueError, KeyError, OSError, zipfile.BadZipFile) as error:
+    except Exception as error:  # object arrays, a cut or garbage file, a missing array
         raise ConfigError(
             f"{where}: {NORMALIZATION} refused, it must hold float arrays mean and var ({error})"
         ) from None
     size = int(spec["obs_size"])
-    if any(v.shape != (size,) or not np.isfinite(v).all() for v in stats.values()):
+    if any(v.shape != (size,) or not np.isfinite(v).all() for v in stats.values()) or (
+        stats["var"].min() < 0
+    ):
         raise ConfigError(
-            f"{where}: {NORMALIZATION} must hold {size} finite means and variances, "
+            f"{where}: {NORMALIZATION} must hold {size} finite means and variances >= 0, "
             f"as the policy's {size} inputs"
         )
     norm = meta.get("normalization", {})

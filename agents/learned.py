@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from agents import checkpoint as checkpoint_format
-from agents.base import Controller
+from agents.base import Controller, valid_observation
 from agents.torch_threads import set_torch_threads
 from sandbox import contract
 from sandbox.config.rules import ConfigError
@@ -118,7 +118,7 @@ class LearnedController(Controller):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """The policy's action for one robot's observation."""
-        return self.act_many([self], np.asarray(observation)[None, :])[0]
+        return self.act_many([self], valid_observation(observation)[None, :])[0]
 
     @classmethod
     def act_many(

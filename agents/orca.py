@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.base import valid_observation
 from agents.guidance import CRUISE, GuidanceController
 from sandbox.config.rules import ConfigError, Rule, checked
 from sandbox.params import sonar_from
@@ -110,7 +111,7 @@ class OrcaController(GuidanceController):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """The pilot's action flying this robot's ORCA velocity."""
-        return self.act_many([self], np.asarray(observation)[None, :])[0]
+        return self.act_many([self], valid_observation(observation)[None, :])[0]
 
     @classmethod
     def act_many(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from agents.base import Controller
+from agents.base import Controller, valid_observation
 from sandbox.config.rules import Rule
 
 
@@ -31,6 +31,7 @@ class RandomController(Controller):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """The held random action; a new one every ``hold_steps`` calls."""
+        valid_observation(observation)
         if self._steps % self.hold_steps == 0:
             self._action = self.rng.uniform(-1.0, 1.0, 2).astype(np.float32)
         self._steps += 1

@@ -15,6 +15,8 @@ defaults:
   - _self_
 
 checkpoint: null                 # agent=learned: a run folder of experiments.train
+label_checkpoint: false          # the learned agent's label names its checkpoint folder
+                                 # (learned[ppo_solo]); a sweep of several checkpoints sets it
 
 seeds: 30                        # episodes of the condition (count)
 seed_offset: 0                   # episode k uses seed seed_offset + k

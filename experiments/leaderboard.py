@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import os
 import subprocess
 import sys
 from collections.abc import Sequence
@@ -34,6 +33,7 @@ from omegaconf import OmegaConf
 
 from agents import checkpoint as checkpoint_format
 from experiments.analysis import formats, tables
+from experiments.analysis.results import sweep_rows
 from experiments.launching import cli
 from sandbox.config.rules import ConfigError
 
@@ -80,7 +80,7 @@ def run_sweep(folder: Path, overrides: Sequence[str]) -> None:
 def task_episodes(name: str, task, folders: Sequence[Path]) -> pd.DataFrame:
     """The task's episode rows from its sweep folders, the learned label naming its policy and
     the sensors (which only the learned sweep changes) out of the condition."""
-    frame = pd.concat([pd.read_csv(folder / "episodes.csv") for folder in folders])
+    frame = pd.concat([sweep_rows(folder) for folder in folders])
     policy = Path(str(task.checkpoint)).name
     frame["agent"] = frame["agent"].replace({"learned": f"learned ({policy})"})
     frame["variant"] = ""
@@ -153,7 +153,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument(
         "--out",
         type=Path,
-        default=Path(os.environ.get("SUR_RESULTS", "results")) / "leaderboard",
+        default=cli.results_root() / "leaderboard",
         help="folder of the sweeps and the table (default: $SUR_RESULTS/leaderboard, or "
         "results/leaderboard)",
     )

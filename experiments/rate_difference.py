@@ -18,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from experiments.analysis import formats
+from experiments.analysis.results import EPISODES, job_folders, sweep_rows
 from experiments.analysis.tables import rate_differences
 from experiments.launching import cli
 from sandbox.config.rules import ConfigError
@@ -27,12 +28,11 @@ def read_episodes(sweep: Path, reference: str, rate: str) -> pd.DataFrame:
     """The sweep folder's ``episodes.csv``, or a one-line error when the folder has none, when
     ``reference`` is not one of its agents or the only one, or when ``rate`` is not one of its
     true/false columns."""
-    path = sweep / "episodes.csv"
-    if not path.is_file():
+    if not (sweep / EPISODES).is_file() and not job_folders(sweep):
         raise ConfigError(
             f"{str(sweep)!r} holds no episodes.csv; give a sweep folder, e.g. results/latest"
         )
-    episodes = pd.read_csv(path)
+    episodes = sweep_rows(sweep)
     agents = sorted(episodes["agent"].unique())
     if reference not in agents:
         raise ConfigError(f"--reference={reference!r} is not an agent of {sweep}: {agents}")

@@ -49,7 +49,7 @@ def top_folder(argv: list[str], name: str) -> tuple[Path, list[str]]:
     rest = [a for a in argv if not a.startswith(FOLDER_KEY)]
     if given:
         return Path(given[-1][len(FOLDER_KEY) :]).absolute(), rest
-    root = Path(os.environ.get("SUR_RESULTS", "results")).absolute()
+    root = cli.results_root()
     stamp = time.strftime("%Y-%m-%d_%H-%M-%S")
     return root / name / f"{stamp}_{os.getpid()}", rest
 
@@ -86,7 +86,11 @@ def check(parts: dict[str, list[str]], argv: list[str], top: Path) -> None:
 
 
 def run(argv: list[str]) -> int:
-    """Check and run every part, then write the report; the exit status."""
+    """Check and run every part, then write the report; the exit status (with ``-h`` or
+    ``--help``, this module's description, and nothing run or written)."""
+    if any(arg in ("-h", "--help") for arg in argv):
+        print(__doc__.strip())
+        return 0
     config = settings()
     top, argv = top_folder(argv, config["name"])
     every = {name: list(overrides) for name, overrides in config["parts"].items()}

@@ -128,9 +128,8 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
         return argv
     chunk = master.get("chunk")
     if chunk == "auto":
-        record = Path(master.hydra.sweep.dir) / "multirun.yaml"
-        if record.is_file():  # resumed: the chunks of its first run, whatever the workers now
-            task = OmegaConf.load(record).hydra.overrides.task
+        task = preflight.recorded_overrides(Path(master.hydra.sweep.dir))
+        if task is not None:  # resumed: the chunks of its first run, whatever the workers now
             return [*argv, *(o for o in task if o.split("=", 1)[0] in ("chunk", "part"))]
         chunk = auto_chunk(master, overrides)
         if chunk is None:
@@ -138,6 +137,18 @@ def chunked(argv: list[str], master: DictConfig) -> list[str]:
         argv = [*(arg for arg in argv if arg.split("=", 1)[0] != "chunk"), f"chunk={chunk}"]
     count = job.parts(OmegaConf.create({"seeds": master.seeds, "chunk": chunk}))
     return [*argv, f"part={','.join(map(str, range(count)))}"] if count > 1 else argv
+
+
+def labelled(argv: list[str], master: DictConfig) -> list[str]:
+    """``argv`` with ``label_checkpoint=true`` when the sweep runs several checkpoints, so that
+    the learned agent's rows of each are told apart (``job.agent_label``)."""
+    overrides = preflight.overrides_of(argv) or []
+    params = OmegaConf.to_container(master.hydra.sweeper.params or {})
+    jobs = preflight.grid(params, overrides) or []
+    checkpoints = {o for j in jobs for o in j if o.split("=", 1)[0].lstrip("+") == "checkpoint"}
+    if len(checkpoints) < 2 or any(o.startswith("label_checkpoint=") for o in overrides):
+        return argv
+    return [*argv, "label_checkpoint=true"]
 
 
 def auto_chunk(master: DictConfig, overrides: list[str]) -> int | None:
@@ -166,7 +177,7 @@ def launch(config_name: str, argv: list[str]) -> int:
     argv = [arg for arg in argv if arg not in ("-m", "--multirun")]  # a multirun already
     overrides = preflight.overrides_of(argv)
     master = None if overrides is None else preflight.master_config(config_name, overrides)
-    argv = argv if master is None else chunked(argv, master)
+    argv = argv if master is None else labelled(chunked(argv, master), master)
     plan = preflight.plan(config_name, argv, functools.partial(job.check, built=set()), master)
     if plan is not None:
         job.check_seeds(plan.jobs)

@@ -38,10 +38,16 @@ from agents import checkpoint as checkpoint_format
 from agents.torch_threads import set_torch_threads
 from experiments.launching import cli, interrupts, job, preflight
 from experiments.learning.curve import CURVE, plot_curve, progress_callback
-from experiments.learning.ppo import load_trainer, make_model, require_trainer, save_trainer
+from experiments.learning.ppo import (
+    fit_trainer,
+    load_trainer,
+    make_model,
+    network_of,
+    read_trainer,
+    save_trainer,
+)
 from experiments.learning.ppo_settings import ppo_settings
 from sandbox.config.rules import ConfigError
-from sandbox.sb3 import check_counts
 
 log = logging.getLogger(__name__)
 
@@ -59,13 +65,12 @@ def whole(cfg: DictConfig, key: str, low: int) -> int:
 
 def check(cfg: DictConfig) -> None:
     """What ``preflight`` runs before Hydra makes the run folder: the counts, the learner's
-    hyperparameters and threads, the rl extra, the files of the run ``init=`` continues from
-    and one dry build of the env; a one-line ``ConfigError`` for the first that is wrong. (The
-    ``init`` run's network and its files' contents are checked when the run starts.)"""
+    hyperparameters and threads, the rl extra, one dry build of the env, and the learner's
+    state of the run ``init=`` continues from (its files' contents, and that they fit this
+    run's network); a one-line ``ConfigError`` for the first that is wrong."""
     whole(cfg, "steps", 1)
     whole(cfg, "seed", 0)
     whole(cfg, "log_every", 1)
-    check_counts(whole(cfg, "n_envs", 1), whole(cfg, "n_procs", 1))
     ppo_settings(cfg.train)
     try:
         import stable_baselines3  # noqa: F401
@@ -74,9 +79,16 @@ def check(cfg: DictConfig) -> None:
         raise ConfigError(
             f"training needs the rl extra ({error.name} is missing): pip install -e '.[rl]'"
         ) from None
+    from sandbox.sb3 import check_counts  # SB3's VecEnv: the rl extra
+
+    check_counts(whole(cfg, "n_envs", 1), whole(cfg, "n_procs", 1))
+    env = job.make_env(cfg)
+    env.close()
     if cfg.init is not None:
-        require_trainer(str(cfg.init))
-    job.make_env(cfg).close()
+        state, stats, _ = read_trainer(str(cfg.init))
+        agent = env.possible_agents[0]
+        network = network_of(cfg, env.observation_space(agent), env.action_space(agent))
+        fit_trainer(str(cfg.init), state, stats, network)
 
 
 def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
@@ -110,6 +122,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         meta = {
             "obs_size": int(venv.observation_space.shape[0]),
             "observation_fields": [field.name for field in fields],
+            "sensors": job.sensor_list(kwargs["sensors"]),
             "normalize_obs": bool(kwargs.get("normalize_obs", False)),
             "obs_scale": [float(x) for x in scale],
             "normalization": {"clip_obs": float(venv.clip_obs), "epsilon": float(venv.epsilon)},
@@ -128,15 +141,19 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
             save_trainer(folder, model, venv)
             job.write_csv(pd.DataFrame(rows, columns=CURVE), folder / "curve.csv")
 
+        rollout = model.n_steps * venv.num_envs  # SB3 trains in whole rollouts
+        planned = math.ceil(steps / rollout) * rollout
+        rounded = f" (steps={steps} rounded up to whole rollouts of {rollout})" * (planned != steps)
         log.info(
-            "training %s agent-steps: %d worlds x %d robots of %s, torch on %d thread(s)",
-            steps,
+            "training %d agent-steps%s: %d worlds x %d robots of %s, torch on %d thread(s)",
+            planned,
+            rounded,
             n_envs,
             robots,
             scenario,
             threads,
         )
-        model.learn(total_timesteps=steps, callback=progress_callback(steps, every, rows, save))
+        model.learn(total_timesteps=steps, callback=progress_callback(planned, every, rows, save))
         save()
     finally:
         venv.close()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 from collections.abc import Mapping
 from typing import Any, ClassVar
@@ -15,7 +16,7 @@ from pettingzoo import ParallelEnv
 
 from sandbox import contract
 from sandbox.config.rules import ConfigError, Rule, show
-from sandbox.params import episode_settings, robot_from, sonar_from
+from sandbox.params import MAX_TIME_S, EpisodeSettings, episode_settings, robot_from, sonar_from
 from sandbox.physics.world import FORCING, World
 from sandbox.scenarios import builders as scenarios
 from sandbox.scene import Layout, Scene, layout, snapshot
@@ -23,6 +24,8 @@ from sandbox.sensing.observe import columns, observe
 from sandbox.sensing.rig import Rig
 from sandbox.sensing.sensors import Choice, configure, observation_fields
 
+EPISODE_KEYS = tuple(field.name for field in dataclasses.fields(EpisodeSettings))
+"""The episode's keyword arguments (``conf/env/default.yaml``)."""
 OUTCOME_KEYS = ("contacts", "reached", "success", "time_s")  # what a robot's episode came to
 SPEED_BOUND_M_S = 1.0  # observation bound on u, v: ten times the robot's top speed
 YAW_RATE_BOUND_RAD_S = 10.0
@@ -181,6 +184,10 @@ class SURParallelEnv(ParallelEnv):
                 **episode,
             }
         )
+        unknown = sorted(map(str, set(episode) - set(EPISODE_KEYS)))
+        if unknown:
+            allowed = sorted(set(self._config) - set(episode) | set(EPISODE_KEYS))
+            raise ConfigError(f"unknown argument(s) {unknown}; allowed: {allowed}")
         self.scenario = scenarios.scenario_config(
             scenario,
             obstacles=obstacles,
@@ -208,7 +215,10 @@ class SURParallelEnv(ParallelEnv):
             raise ConfigError(f"forcing={show(self._forcing)} must be one of {list(FORCING)}")
         self.max_time_s = settings.max_time_s
         if max_cycles is not None:
-            self.max_time_s = Rule(int, ge=1).check(max_cycles, "max_cycles") * self.period_s
+            most = int(MAX_TIME_S / self.period_s + 1e-9)  # the longest episode, in steps
+            self.max_time_s = (
+                Rule(int, ge=1, le=most).check(max_cycles, "max_cycles") * self.period_s
+            )
         self.tolerance_m = settings.arrival_tolerance_m
         self.terminate_on_collision = settings.terminate_on_collision
         self.normalize_obs = settings.normalize_obs

@@ -162,6 +162,11 @@ class RewardWeights:
         validate(self, "reward")
 
 
+MAX_TIME_S = 3600.0
+"""The longest episode (s of simulated time): an hour, 36,000 control steps at 0.1 s. A longer
+one costs memory for every step's record and may never end for a robot that cannot move."""
+
+
 @dataclasses.dataclass(frozen=True)
 class EpisodeSettings:
     """The env's stepping and episode keys (``conf/env/default.yaml``), every one given;
@@ -172,7 +177,7 @@ class EpisodeSettings:
     substeps: int = ruled(kind=int, ge=1, le=1000)
     collision_slop_m: float = ruled(gt=0, le=0.1, unit="m")
     solver_iterations: int = ruled(kind=int, ge=1, le=1000)
-    max_time_s: float = ruled(gt=0, unit="s")
+    max_time_s: float = ruled(gt=0, le=MAX_TIME_S, unit="s")
     arrival_tolerance_m: float = ruled(ge=0.005, unit="m; at most the tank's diagonal")
     terminate_on_collision: bool = ruled(kind=bool)
     forcing: str  # checked against sandbox.world.FORCING by the env
@@ -186,6 +191,11 @@ class EpisodeSettings:
                 "a finite number > 0 (s)"
             )
         validate(self, "")
+        if self.max_time_s < self.control_period_s:
+            raise ConfigError(
+                f"max_time_s={show(self.max_time_s)} must be in [{show(self.control_period_s)}, "
+                f"{show(MAX_TIME_S)}] (s): at least one control period (control_period_s)"
+            )
         if not isinstance(self.reward, Mapping):
             names = [field.name for field in dataclasses.fields(RewardWeights)]
             raise ConfigError(f"reward={show(self.reward)} must be a dict of weights {names}")

@@ -276,3 +276,22 @@ def test_attach_reaches_a_controller_that_declares_it_and_skips_one_that_does_no
     assert orca.env is env and orca.index == 1
     agents.attach(Plain(), env, 0)  # no attach: nothing to call, no error
     assert agents.base.Controller.attach(agents.make("fuzzy"), env, 0) is None
+
+
+@pytest.mark.parametrize("name", SELF_CONTAINED)
+def test_act_takes_a_list_and_refuses_a_short_nan_or_non_numeric_observation_in_one_line(name):
+    env = sandbox.parallel_env(scenario="random")
+    observations, _ = env.reset(seed=0)
+    controller = agents.make(name)
+    controller.reset(seed=0)
+    controller.attach(env, 0)
+    good, twin = observations["sur_0"], agents.make(name)
+    twin.reset(seed=0)
+    twin.attach(env, 0)
+    assert np.array_equal(controller.act(good.tolist()), twin.act(good))  # a list is numbers
+    nan = good.copy()
+    nan[4] = np.nan
+    for bad, words in ((good[:3], "shape (3,)"), (nan, "nan at index 4"), ("abc", "numbers")):
+        with pytest.raises(ValueError) as error:
+            controller.act(bad)
+        assert words in str(error.value) and "\n" not in str(error.value)

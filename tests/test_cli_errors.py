@@ -31,8 +31,8 @@ def preflight_error(*argv: str) -> str:
         (["agent=xyz"], ["agent='xyz' is unknown", "'basic'", "'fuzzy'"]),
         (["agent=fuzzy,xyz"], ["agent='xyz' is unknown"]),
         (["scenario=nope"], ["scenario='nope' is unknown", "'front'", "'side'"]),
-        (["obstacles=-1"], ["obstacles=-1", "whole number >= 0"]),
-        (["obstacles=20,2.5"], ["obstacles=2.5", "whole number >= 0"]),
+        (["obstacles=-1"], ["obstacles=-1", "whole number in [0, 10000]"]),
+        (["obstacles=20,2.5"], ["obstacles=2.5", "whole number in [0, 10000]"]),
         (["target=[9,9]"], ["target=[9, 9]", "outside the tank", "allowed x in"]),
         (["obstacles=5", "scenario.field.size_range_m=[1.5,2]"], ["no solvable layout"]),
         (["seeds=0"], ["seeds=0", "whole number >= 1"]),
@@ -106,3 +106,19 @@ def test_the_command_line_prints_one_line_and_exits_2(tmp_path, module, argv, wo
     for word in words:
         assert word in done.stderr
     assert not (tmp_path / "results" / "sweep").exists()  # nothing was launched
+
+
+def test_reproduce_help_prints_what_it_does_and_writes_nothing(tmp_path):
+    env = {**os.environ, "SUR_RESULTS": str(tmp_path / "r")}
+    done = subprocess.run(
+        [sys.executable, "-m", "experiments.reproduce", "--help"],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert done.returncode == 0 and "the paper's experiments" in done.stdout
+    assert not (tmp_path / "r").exists()
+
+
+def test_an_empty_sur_results_is_the_default_results_folder(tmp_path, monkeypatch):
+    monkeypatch.setenv("SUR_RESULTS", "")
+    monkeypatch.chdir(tmp_path)
+    assert cli.results_root() == tmp_path / "results"

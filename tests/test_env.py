@@ -186,7 +186,7 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
         ({"scenario": "random", "obstacles": -3}, "obstacles=-3 must be a whole number"),
         ({"scenario": "random", "obstacles": 2.5}, "obstacles=2.5 must be a whole number"),
         ({"scenario": "front", "robots": 3}, "robots=3 cannot be set"),
-        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1 must be a finite number > 0"),
+        ({"scenario": "front", "max_time_s": -1}, "max_time_s=-1 must be a finite number in (0,"),
         ({"scenario": "front", "substeps": 0}, "substeps=0 must be a whole number in [1, 1000]"),
         ({"scenario": "front", "obstacle_speed": "abc"}, "obstacle_speed='abc' must be a finite"),
         ({"scenario": "front", "obstacles": [{"circle": [1, 1]}]}, "must be {circle: [x, y, r]}"),
@@ -201,7 +201,7 @@ def test_random_obstacles_keep_clear_of_the_movers_paths():
             {"scenario": "front", "sonar": {"period_s": 1e-300}},
             "sonar.period_s=1e-300 must be a finite number in [0.001, 10] (s)",
         ),
-        ({"scenario": "front", "warp": 9}, "unknown env argument(s) ['warp']"),
+        ({"scenario": "front", "warp": 9}, "unknown argument(s) ['warp']"),
     ],
 )
 def test_bad_input_gives_a_one_line_error_naming_the_value(kwargs, message):

@@ -49,7 +49,7 @@ def preflight_error(*argv: str, config: str = "sweep") -> str:
         (["scenario.current.speed_m_s=nan"], ["current.speed_m_s=nan"]),
         (["scenario=front", "obstacle_speed=nan"], ["obstacle_speed=nan"]),
         (["sonar.noise_std_m=inf"], ["sonar.noise_std_m=inf"]),
-        (["env.max_time_s=nan"], ["max_time_s=nan", "> 0"]),
+        (["env.max_time_s=nan"], ["max_time_s=nan", "(0, 3600]"]),
         (["robot.added_mass_kg=-7.67"], ["robot.added_mass_kg=-7.67"]),  # was SIGABRT
         (["robot.friction=-5"], ["robot.friction=-5"]),  # was SIGABRT
         (["env.terminate_on_collision=no"], ["terminate_on_collision='no'", "true or false"]),
@@ -132,7 +132,8 @@ def write_job(sweep_dir: Path, name: str, rows: pd.DataFrame) -> None:
     (folder / ".hydra").mkdir(parents=True)
     formats.write_csv(rows, folder / results.EPISODES)
     (folder / results.TRAJECTORIES).write_bytes(b"")
-    formats.write_json({"fingerprint": name}, folder / results.DONE)
+    record = results.record_of(folder, len(rows), 1, fingerprint=name)
+    formats.write_json(record, folder / results.DONE)
 
 
 def test_the_aggregate_refuses_duplicate_rows_and_the_sweep_fails(tmp_path, monkeypatch):

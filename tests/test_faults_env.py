@@ -30,7 +30,7 @@ def make(**kwargs):
         ({"robot": {"jet_thrust_n": INF}}, ["robot.jet_thrust_n=inf", "(0, 10000]"]),
         ({"scenario": "front", "obstacle_speed": NAN}, ["obstacle_speed=nan", "[0, 1] (m/s)"]),
         ({"sonar": {"noise_std_m": INF}}, ["sonar.noise_std_m=inf", "[0, 10]"]),
-        ({"max_time_s": NAN}, ["max_time_s=nan", "> 0 (s)"]),
+        ({"max_time_s": NAN}, ["max_time_s=nan", "(0, 3600] (s)"]),
         ({"robot": {"added_mass_kg": -7.67}}, ["robot.added_mass_kg=-7.67"]),  # was SIGABRT
         ({"robot": {"friction": -5}}, ["robot.friction=-5", "[0, 10]"]),  # was SIGABRT
         ({"robot": {"mass_kg": 0}}, ["robot.mass_kg=0"]),
@@ -48,6 +48,12 @@ def make(**kwargs):
         ({"reward": {"contat": -5}}, ["reward: unknown key(s) ['contat']", "'contact'"]),
         ({"reward": {"contact": "abc"}}, ["reward.contact='abc'"]),
         ({"target": [NAN, 1.0]}, ["target=[nan, 1]", "finite"]),
+        ({"max_time_s": 1e8}, ["max_time_s=1e+08", "(0, 3600] (s)"]),  # ran for ever
+        ({"max_time_s": 1e-9}, ["max_time_s=1e-09", "[0.1, 3600] (s)", "control period"]),
+        ({"max_cycles": 10**9}, ["max_cycles=1000000000", "[1, 36000]"]),
+        ({"obstacles": 20000}, ["obstacles=20000", "[0, 10000]"]),
+        ({"robot": {"radius_m": 5}}, ["hull radius 5 m does not fit", "robot.radius_m"]),
+        ({"scenarion": "front"}, ["unknown argument(s) ['scenarion']", "'scenario'", "'robots'"]),
     ],
 )
 def test_non_finite_wrong_typed_and_out_of_range_values_are_refused(kwargs, words):

@@ -241,3 +241,12 @@ def test_long_episodes_are_thinned_to_a_bounded_number_of_frames_in_real_time():
     assert len(frames.frames) <= 50
     assert len(frames.frames) / frames.fps == pytest.approx(1000 / 10, rel=0.05)  # seconds
     assert frames.frames[1][0, 0, 0] == frames.stride % 256  # every stride-th frame kept
+
+
+def test_sandbox_record_is_the_function_on_every_call(tmp_path):
+    import sandbox
+
+    env = sandbox.parallel_env(scenario="front", render_mode="rgb_array", render_size=(64, 48))
+    for name in ("a.gif", "b.gif"):  # the second call once found the submodule of that name
+        path = sandbox.record(env, lambda agent, obs: [1.0, 0.0], tmp_path / name, max_steps=3)
+        assert path.is_file() and callable(sandbox.record)

@@ -154,3 +154,13 @@ def test_bad_input_stops_the_reproduction_before_any_part_runs(arg, start, tmp_p
     assert line.startswith(start)
     assert line.endswith("(part ablation)")
     assert not (tmp_path / "results").exists()
+
+
+def test_every_claim_scored_on_success_says_that_a_contact_fails_it():
+    from importlib import resources
+
+    import yaml
+
+    claims = yaml.safe_load((resources.files("conf") / "paper" / "numbers.yaml").read_text())
+    scored = [c for c in claims["statements"] if c.get("metric") == "success"]
+    assert scored and all(("contact" in c["claim"] or "collision" in c["claim"]) for c in scored)

@@ -171,6 +171,58 @@ def test_a_run_that_cannot_continue_is_a_one_line_error(checkpoint, args, messag
     done = entry("experiments.train", args, tmp_path)
     assert done.returncode == 2 and done.stderr.strip().count("\n") == 0
     assert message in done.stderr, done.stderr
+    assert not (tmp_path / "train").exists()  # refused before the run folder and its link
+
+
+def test_the_log_says_how_many_agent_steps_it_trains_when_it_rounds_up(checkpoint):
+    log = (checkpoint / "train.log").read_text()
+    assert "training 20480 agent-steps (steps=20000 rounded up to whole rollouts of 2048)" in log
+    assert json.loads((checkpoint / "checkpoint.json").read_text())["steps"] == 20480
+
+
+def test_a_checkpoint_brings_its_sensors_and_a_contradicting_sensor_is_refused():
+    from hydra import compose, initialize_config_module
+
+    from experiments.launching import job
+
+    neighbours = ROOT / "checkpoints" / "ppo_multi4_neighbours"
+    learned = ["scenario=multi", "robots=4", "agent=learned", f"checkpoint={neighbours}"]
+    with initialize_config_module("conf", version_base="1.3"):
+        plain = compose("job", learned)
+        same = compose("job", [*learned, "sensor=[sonar,neighbours]"])
+        other = compose("job", [*learned, "sensor=[sonar,compass]"])
+    assert list(job.env_kwargs(plain)["sensors"]) == ["sonar", "neighbours"]
+    assert job.env_kwargs(same)["sensors"] == job.env_kwargs(plain)["sensors"]
+    with pytest.raises(ConfigError, match=r"sensor=\[sonar,compass\] differs from what"):
+        job.env_kwargs(other)
+
+
+def test_a_sweep_of_two_checkpoints_labels_each_learned_row_by_its_checkpoint():
+    from experiments import sweep
+    from experiments.launching import job, preflight
+
+    argv = ["agent=learned", "checkpoint=checkpoints/ppo_solo,checkpoints/ppo_multi4_default"]
+    master = preflight.master_config("sweep", argv)
+    assert sweep.labelled(argv, master)[-1] == "label_checkpoint=true"
+    one = ["agent=learned", "checkpoint=checkpoints/ppo_solo"]
+    assert sweep.labelled(one, preflight.master_config("sweep", one)) == one
+    cfg = preflight.job_config(
+        "sweep", [*argv[:1], "checkpoint=a/ppo_solo", "label_checkpoint=true"]
+    )
+    assert job.agent_label(cfg, []) == "learned[ppo_solo]"
+
+
+def test_training_without_the_rl_extra_is_one_line_and_exit_2(tmp_path):
+    (tmp_path / "sitecustomize.py").write_text(
+        "import sys\nsys.modules['stable_baselines3'] = None\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(tmp_path), "SUR_RESULTS": str(tmp_path / "r")}
+    done = subprocess.run(
+        [sys.executable, "-m", "experiments.train", "steps=100"],
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 2 and done.stderr.strip().count("\n") == 0
+    assert "training needs the rl extra" in done.stderr and not (tmp_path / "r").exists()
 
 
 def test_a_learners_state_carrying_a_pickle_payload_is_refused(checkpoint, tmp_path):

@@ -195,3 +195,10 @@ def test_compact_summary_keeps_the_key_metrics_as_mean_and_ci_cells():
     assert len(compact.columns) < len(full.columns) / 3
     one_field = tables.compact_summary(full[full["obstacles"] == 20])
     assert "obstacles" not in one_field.columns  # a key held fixed is not shown
+
+
+def test_a_verdict_against_an_agent_that_never_arrived_says_so_instead_of_nan():
+    frame = episodes(obstacles=(20,), agents=("fuzzy", "random"))
+    frame.loc[frame["agent"] == "random", ["reached", "success"]] = False
+    (line,) = tables.verdict(tables.comparison(frame))
+    assert "no path_length_m of random (no robot arrived)" in line and "nan" not in line

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.base import valid_observation
 from agents.fuzzy.inference import infer, infer_one
 from agents.fuzzy.rulebase import STEP_HI, RuleBase
 from agents.fuzzy.table import ResponseTable
@@ -146,6 +147,7 @@ class FuzzyController(GuidanceController):
 
     def act(self, observation: np.ndarray) -> np.ndarray:
         """Infer theta and S_a and let the pilot fly them."""
+        observation = valid_observation(observation)
         if self.replan_step_m is not None:
             return self._act_held(observation)
         theta, step = self.decide(observation)

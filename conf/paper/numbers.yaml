@@ -163,9 +163,11 @@ statements:
      claim: "Fig. 18 read as cross-track error <= 0.1 m, front (reading not chosen)",
      source: "Fig. 18; bounds in docs/paper.md"}
   - {kind: rate, scenario: random, obstacles: 20, agent: fuzzy, metric: success, value: 1.0,
-     claim: "reaches the target among 20 random obstacles", source: "Fig. 8a"}
+     claim: "reaches the target without a contact among 20 random obstacles",
+     source: "Fig. 8a"}
   - {kind: rate, scenario: random, obstacles: 30, agent: fuzzy, metric: success, value: 1.0,
-     claim: "reaches the target among 30 random obstacles", source: "Fig. 8b"}
+     claim: "reaches the target without a contact among 30 random obstacles",
+     source: "Fig. 8b"}
   - {kind: rate, scenario: front, agent: basic, obstacle_speed: 0.2, metric: success, value: 1.0,
      bound: head_on_speed_m_s, part: table3,
      claim: "collision-free, front mover at 20 cm/s (basic)", source: "Table 3 (garbled): 20 cm/s"}

@@ -207,9 +207,10 @@ def episode_metrics(
         start, target: the robot's start and target positions (m).
         reached: whether the robot came within its arrival tolerance of the target.
         collisions: number of contacts with walls, obstacles or robots during the episode.
-        min_clearance_obstacles_m: smallest gap seen between the hull and an obstacle, a mover or
-            another robot (m); inf if there is none.
-        min_clearance_walls_m: smallest gap seen between the hull and a tank wall (m).
+        min_clearance_obstacles_m: smallest signed gap seen between the hull and an obstacle, a
+            mover or another robot (m), negative by the overlap at a contact; inf if there is
+            none.
+        min_clearance_walls_m: smallest signed gap seen between the hull and a tank wall (m).
         energy_j: thrust work spent (J), as accounted by the world.
         max_time_s: the episode's time limit (s).
         min_step_m: thinning distance for travel directions (see ``_thinned``).

@@ -272,6 +272,11 @@ def comparison(
     return table
 
 
+def _mean_of(who: str, reference: str) -> str:
+    """The comparison column holding ``who``'s mean: the reference's, or the agent's."""
+    return "reference_mean" if who == reference else "agent_mean"
+
+
 def verdict(
     comparison_df: pd.DataFrame,
     metrics: Sequence[str] = ("path_length_m",),
@@ -297,6 +302,10 @@ def verdict(
                 continue
             row = by_metric.loc[metric]
             p = row[f"{test}_p_adj"]
+            missing = [who for who in (ref, agent) if math.isnan(row[_mean_of(who, ref)])]
+            if missing:  # e.g. a path length where no robot of one side arrived
+                parts.append(f"no {metric} of {' or '.join(missing)} (no robot arrived)")
+                continue
             if p < alpha:
                 word = "lower" if row["difference"] > 0 else "higher"
                 claim = f"{ref} has {word} {metric} than {agent}"

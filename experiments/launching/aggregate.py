@@ -27,10 +27,10 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 from experiments.analysis import formats, tables
-from experiments.analysis.results import EPISODES, FAILED, collect
+from experiments.analysis.results import EPISODES, FAILED, STUDY, collect
 from experiments.launching import interrupts, pool, progress
-from experiments.launching.cli import first_line
 from experiments.launching.preflight import grid
+from sandbox.config.rules import first_line
 
 log = logging.getLogger(__name__)
 
@@ -159,8 +159,12 @@ class Aggregate(Callback):
 
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
         params = OmegaConf.to_container(config.hydra.sweeper.params or {})
-        jobs = grid(params, list(config.hydra.overrides.task))
-        progress.start(Path(config.hydra.sweep.dir), None if jobs is None else len(jobs))
+        overrides = list(config.hydra.overrides.task)
+        jobs = grid(params, overrides)
+        sweep_dir = Path(config.hydra.sweep.dir)
+        progress.start(sweep_dir, None if jobs is None else len(jobs))
+        if not (sweep_dir / STUDY).exists():  # the folder's study, which a resume must repeat
+            formats.write_json({"overrides": overrides}, sweep_dir / STUDY)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)

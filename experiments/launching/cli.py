@@ -16,12 +16,13 @@ import re
 import shlex
 import sys
 from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
 
 from hydra.errors import HydraException, MissingConfigException, OverrideParseException
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from sandbox.config.rules import ConfigError
+from sandbox.config.rules import ConfigError, first_line
 
 BAD_INPUT = 2
 """Exit status of a run stopped by bad input."""
@@ -54,12 +55,17 @@ def register_resolvers() -> None:
     folders), used by ``conf/hydra/default.yaml``. Both are cached: a sweep's jobs, wherever
     they run, copy the main process's values with Hydra's config cache."""
     resolvers = {
-        "results_root": lambda: os.path.abspath(os.environ.get("SUR_RESULTS", "results")),
+        "results_root": lambda: str(results_root()),
         "run_id": lambda: str(os.getpid()),
     }
     for name, resolver in resolvers.items():
         if not OmegaConf.has_resolver(name):
             OmegaConf.register_new_resolver(name, resolver, use_cache=True)
+
+
+def results_root() -> Path:
+    """Where results go: ``$SUR_RESULTS`` (set and not empty), else ``./results``; absolute."""
+    return Path(os.path.abspath(os.environ.get("SUR_RESULTS") or "results"))
 
 
 def one_line(error: BaseException) -> str:
@@ -77,12 +83,6 @@ def one_line(error: BaseException) -> str:
     if isinstance(error.__cause__, OmegaConfBaseException | ConfigError):
         parts.append(first_line(error.__cause__))
     return " ".join(parts)
-
-
-def first_line(error: BaseException) -> str:
-    """The first line of an error's message, or its type's name if it has none."""
-    text = str(error).strip()
-    return text.splitlines()[0] if text else type(error).__name__
 
 
 def full_errors() -> bool:

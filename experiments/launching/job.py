@@ -39,9 +39,19 @@ from omegaconf import DictConfig, OmegaConf
 
 import agents
 import sandbox
+from agents import checkpoint as checkpoint_format
 from experiments.analysis.episode import Episode, run_episode, save_episodes
 from experiments.analysis.formats import write_atomic, write_csv, write_json
-from experiments.analysis.results import DONE, EPISODES, FAILED, TRAJECTORIES, sort_rows
+from experiments.analysis.results import (
+    DONE,
+    EPISODES,
+    FAILED,
+    TRAJECTORIES,
+    damage,
+    read_json,
+    record_of,
+    sort_rows,
+)
 from experiments.analysis.stats import CORRECTIONS
 from experiments.analysis.tables import DEFAULT_KEYS
 from experiments.launching import progress
@@ -72,6 +82,7 @@ NOT_CONDITIONS = {
     "correction",
     "render",
     "checkpoint",
+    "label_checkpoint",
 }
 """Overrides that say how to run or report a study, not which condition it is (the learned
 agent's ``checkpoint`` is the agent's, not the condition's)."""
@@ -92,8 +103,11 @@ def split_overrides(overrides: Sequence[str]) -> tuple[str, str]:
 
 def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
     """The agent's label in the tables: its config's ``label`` and, in brackets, the job's own
-    ``agent.*`` overrides (``fuzzy[table=printed]``)."""
+    ``agent.*`` overrides (``fuzzy[table=printed]``), and with ``label_checkpoint`` its
+    checkpoint folder's name (``learned[ppo_solo]``)."""
     own = split_overrides(overrides)[0]
+    if cfg.get("label_checkpoint") and cfg.get("checkpoint"):
+        own = ",".join(filter(None, [Path(str(cfg.checkpoint)).name, own]))
     return f"{cfg.agent.label}[{own}]" if own else cfg.agent.label
 
 
@@ -108,9 +122,61 @@ def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
         **{key: plain[key] for key in OVERRIDES},
         "robot": plain["robot"],
         "sonar": plain["sonar"],
-        "sensors": plain.get("sensor", {}),
+        "sensors": sensors_of(plain),
         **plain["env"],
     }
+
+
+DEFAULT_SENSORS = {"sonar": {}}
+"""``conf/job.yaml``'s sensors as composed: the sonar alone."""
+
+
+def sensors_of(plain: dict[str, Any]) -> dict[str, Any]:
+    """What the condition's robots carry: ``sensor`` as composed, or for an agent that plays a
+    checkpoint the sensors it was trained with (its ``checkpoint.json``); a ``sensor=`` other
+    than the default that differs from the checkpoint's is a one-line ``ConfigError``."""
+    chosen = plain.get("sensor") or DEFAULT_SENSORS
+    folder = (plain.get("agent") or {}).get("checkpoint")
+    recorded = _trained(folder, "sensors")
+    try:
+        trained = {
+            entry["name"]: {k: v for k, v in entry.items() if k != "name"} for entry in recorded
+        }
+    except (TypeError, KeyError, AttributeError):  # no record, or not a list of named dicts
+        return chosen
+    if _same_sensors(trained, chosen):
+        return chosen
+    if _same_sensors(chosen, DEFAULT_SENSORS):
+        return trained
+    raise ConfigError(
+        f"sensor=[{','.join(chosen)}] differs from what checkpoint={folder!r} was trained "
+        f"with, sensor=[{','.join(trained)}]: leave sensor= out, the checkpoint brings its own"
+    )
+
+
+def sensor_list(selection: dict[str, Any]) -> list[dict[str, Any]]:
+    """A sensor selection as a checkpoint records it: in order, each a dict with its ``name``
+    (JSON objects keep no order)."""
+    return [{"name": name, **(params or {})} for name, params in selection.items()]
+
+
+def _trained(folder: str | None, key: str) -> Any:
+    """What the checkpoint in ``folder`` records under ``key``; None without a checkpoint, or
+    when its ``checkpoint.json`` does not say (the controller's load then says why)."""
+    return (checkpoint_format.metadata(folder) or {}).get(key) if folder else None
+
+
+def _same_sensors(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    """Whether two sensor selections are the same sensors with the same parameters (the class
+    paths aside: a checkpoint may name a sensor by a path that has since moved)."""
+
+    def plain(selection: dict[str, Any]) -> dict[str, Any]:
+        return {
+            name: {k: v for k, v in (params or {}).items() if k != "_target_"}
+            for name, params in selection.items()
+        }
+
+    return list(a) == list(b) and plain(a) == plain(b)
 
 
 def make_env(cfg: DictConfig, render_mode: str | None = None):
@@ -199,7 +265,9 @@ def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     built = set() if built is None else built
     env_key = json.dumps(["env", env_kwargs(cfg)], sort_keys=True, default=str)
     if env_key not in built:
-        make_env(cfg).close()
+        env = make_env(cfg)
+        env.close()
+        _check_fields(cfg, [field.name for field in env.observation_fields])
         built.add(env_key)
     models = OmegaConf.to_container(cfg, resolve=True)
     agent = {key: models[key] for key in ("agent", "robot", "sonar")}
@@ -207,6 +275,20 @@ def check(cfg: DictConfig, built: set[str] | None = None) -> None:
     if agent_key not in built:
         make_controllers(cfg, 1)
         built.add(agent_key)
+
+
+def _check_fields(cfg: DictConfig, fields: list[str]) -> None:
+    """A one-line ``ConfigError`` when the agent plays a checkpoint trained on observation
+    fields other than the condition's first ones (its ``checkpoint.json`` says which)."""
+    folder = cfg.get("agent", {}).get("checkpoint")
+    trained = (
+        (checkpoint_format.metadata(folder) or {}).get("observation_fields") if folder else None
+    )
+    if isinstance(trained, list) and fields[: len(trained)] != trained:
+        raise ConfigError(
+            f"checkpoint={folder!r} was trained on the observation fields {trained}; the "
+            f"condition gives {fields}: carry the sensors it was trained with (sensor=)"
+        )
 
 
 def condition(env) -> dict[str, Any]:
@@ -258,12 +340,16 @@ def fingerprint(cfg: DictConfig) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def finished(folder: Path, key: str) -> bool:
-    """Whether ``folder`` holds a finished job of fingerprint ``key``."""
-    done = folder / DONE
-    if not (done.is_file() and (folder / EPISODES).is_file() and (folder / TRAJECTORIES).is_file()):
+def finished(folder: Path, key: str, name: str) -> bool:
+    """Whether ``folder`` holds a finished job of fingerprint ``key``, whole; a job that
+    finished but whose files are damaged is said so (``name`` prefixes the line), to run again."""
+    if not (folder / DONE).exists():
         return False
-    return json.loads(done.read_text()).get("fingerprint") == key
+    why = damage(folder)
+    if why is not None:
+        log.warning("%s: finished before, but %s: running it again", name, why)
+        return False
+    return (read_json(folder / DONE) or {}).get("fingerprint") == key
 
 
 @dataclasses.dataclass(frozen=True)
@@ -282,7 +368,7 @@ def run_job(cfg: DictConfig, folder: Path, name: str) -> JobResult:
     ``name`` (the folder's path in the sweep) prefixes every log line.
     """
     key = fingerprint(cfg)
-    if finished(folder, key):
+    if finished(folder, key, name):
         log.info("%s: finished before, skipped", name)
         return JobResult(name, "skipped", 0, 0.0)
     folder.mkdir(parents=True, exist_ok=True)
@@ -294,7 +380,7 @@ def run_job(cfg: DictConfig, folder: Path, name: str) -> JobResult:
         write_atomic(folder / TRAJECTORIES, lambda tmp: save_episodes(tmp, keys, episodes))
         write_csv(frame, folder / EPISODES)
         seconds = time.perf_counter() - start
-        done = {"fingerprint": key, "episodes": len(episodes), "seconds": seconds}
+        done = record_of(folder, len(frame), len(episodes), fingerprint=key, seconds=seconds)
         write_json(done, folder / DONE)
         (folder / FAILED).unlink(missing_ok=True)
         return JobResult(name, "done", len(episodes), seconds)

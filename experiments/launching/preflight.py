@@ -22,6 +22,7 @@ from hydra.errors import HydraException
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
+from experiments.analysis.results import STUDY, SWEEP_FILES, job_folders, read_json
 from experiments.launching import cli, interrupts
 from sandbox.config.rules import ConfigError
 
@@ -229,12 +230,25 @@ def _check_writable(folder: Path) -> None:
 
 
 def _check_resume(folder: Path, parsed: list[Override]) -> None:
-    """Refuse to resume into a sweep folder run with other overrides: its finished jobs would
-    be pooled with jobs of another study. Hydra's own ``multirun.yaml`` records them."""
-    record = folder / "multirun.yaml"
-    if not record.is_file():
+    """Refuse to resume into a sweep folder run with other overrides, or one whose study is
+    not known: its finished jobs would be pooled with jobs of another study. The folder's
+    ``study.json`` records the overrides (``multirun.yaml``, Hydra's record, for a folder from
+    before it); a folder with job folders and neither record is refused. So is a folder where
+    a job folder (a name with ``=``) is a file."""
+    if not folder.is_dir():
         return
-    before = _by_key(OmegaConf.load(record).hydra.overrides.task)
+    for entry in sorted(folder.iterdir()):
+        job, file = "=" in entry.name, entry.name in SWEEP_FILES
+        if (job and not entry.is_dir()) or (file and entry.is_dir()):
+            want, got = ("a job folder", "a file") if job else ("a file", "a folder")
+            raise ConfigError(
+                f"hydra.sweep.dir={folder}: {entry.name} must be {want}, and it is {got}; "
+                "move it away, or leave out hydra.sweep.dir for a new sweep"
+            )
+    recorded = recorded_overrides(folder)
+    if recorded is None:
+        return
+    before = _by_key(recorded)
     now = _by_key([o.input_line for o in parsed if not o.is_hydra_override()])
     differ = sorted(k for k in before.keys() | now.keys() if before.get(k) != now.get(k))
     if differ:
@@ -245,6 +259,39 @@ def _check_resume(folder: Path, parsed: list[Override]) -> None:
             f"hydra.sweep.dir={folder} holds a sweep run with other overrides ({shown}); "
             "resume it with the same overrides, or leave out hydra.sweep.dir for a new sweep"
         )
+
+
+def recorded_overrides(folder: Path) -> list[str] | None:
+    """The overrides the sweep in ``folder`` was started with; None for a folder that holds no
+    job yet. A one-line ``ConfigError`` when its record is damaged, or missing beside jobs."""
+    fresh = "leave out hydra.sweep.dir for a new sweep"
+    for record in (folder / STUDY, folder / "multirun.yaml"):
+        if record.exists():
+            try:
+                overrides = _overrides_in(record)
+                _by_key(overrides)  # they parse
+                return overrides
+            except Exception:  # any damage: cut, garbage, missing keys, a folder in its place
+                raise ConfigError(
+                    f"hydra.sweep.dir={folder}: its {record.name} is damaged; {fresh}"
+                ) from None
+    if job_folders(folder):
+        raise ConfigError(
+            f"hydra.sweep.dir={folder} holds job folders but no record of their study "
+            f"({STUDY}, multirun.yaml), so they may belong to another; {fresh}"
+        )
+    return None
+
+
+def _overrides_in(record: Path) -> list[str]:
+    """The overrides a study record holds: ``study.json``'s, or Hydra's ``multirun.yaml``'s."""
+    if record.name == STUDY:
+        overrides = read_json(record)["overrides"]
+    else:
+        overrides = list(OmegaConf.load(record).hydra.overrides.task)
+    if not all(isinstance(o, str) for o in overrides):
+        raise ValueError(f"{record} holds overrides that are not text")
+    return overrides
 
 
 def _by_key(lines: Sequence[str]) -> dict[str, str]:

@@ -15,8 +15,9 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
+from yaml import YAMLError
 
-from sandbox.config.rules import ConfigError, show
+from sandbox.config.rules import ConfigError, first_line, show
 
 
 def config_names(group: str) -> list[str]:
@@ -61,7 +62,12 @@ def _compose(group: str, name: str) -> DictConfig:
         choices = config_names(group)
         raise ConfigError(f"{group}={name!r} is unknown; choose one of {choices}")
     where = f"conf/{group}/{name}.yaml"
-    node = OmegaConf.create(path.read_text())
+    try:
+        node = OmegaConf.create(path.read_text())
+    except (OSError, UnicodeDecodeError, ValueError, YAMLError, OmegaConfBaseException) as error:
+        raise ConfigError(f"{where} is not readable YAML ({first_line(error)})") from None
+    if not isinstance(node, DictConfig):
+        raise ConfigError(f"{where} must hold a mapping of keys, not {type(node).__name__}")
     defaults = list(node.pop("defaults", []))
     if "_self_" not in defaults:
         defaults.append("_self_")

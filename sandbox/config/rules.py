@@ -30,6 +30,12 @@ class ConfigError(ValueError):
     """A user-supplied setting is out of range or unknown; the message is one line."""
 
 
+def first_line(error: BaseException) -> str:
+    """The first line of an error's message, or its type's name if it has none."""
+    text = str(error).strip()
+    return text.splitlines()[0] if text else type(error).__name__
+
+
 def show(value: Any) -> str:
     """``value`` as the error messages print it: numbers in short form, strings quoted."""
     if isinstance(value, np.generic):

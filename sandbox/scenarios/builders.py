@@ -110,6 +110,11 @@ def _point(value: Any, key: str, bounds, margin: float) -> tuple[float, float]:
     except ConfigError:
         raise ConfigError(f"{key}={show(value)} must be a point [x, y] of finite metres") from None
     xmin, ymin, xmax, ymax = bounds
+    if 2 * margin > min(xmax - xmin, ymax - ymin):
+        raise ConfigError(
+            f"{key}=[{x:g}, {y:g}]: a robot of hull radius {margin:g} m does not fit in the "
+            f"{xmax - xmin:g} m x {ymax - ymin:g} m tank; use a smaller robot.radius_m"
+        )
     if not (xmin + margin <= x <= xmax - margin and ymin + margin <= y <= ymax - margin):
         raise ConfigError(
             f"{key}=[{x:g}, {y:g}] is outside the tank: allowed x in [{xmin + margin:g}, "
@@ -134,7 +139,8 @@ def _obstacle_count(cfg) -> int:
         return COUNT.check(count, "obstacles")
     except ConfigError:
         raise ConfigError(
-            f"obstacles={show(count)} must be a whole number >= 0 (or a list)"
+            f"obstacles={show(count)} must be a whole number in [0, {COUNT.le:g}], or a list "
+            "of shapes"
         ) from None
 
 
