@@ -55,6 +55,7 @@ bench: $(DEV_STAMP)
 	$(PY) -m benchmarks.world_step
 	$(PY) -m benchmarks.against_revision
 	$(PY) -m benchmarks.env_step
+	$(PY) -m benchmarks.ocean
 	$(PY) -m benchmarks.sweep_workers
 	$(PY) -m benchmarks.sweep_overhead
 	$(PY) -m benchmarks.compile_times

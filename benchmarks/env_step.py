@@ -35,7 +35,7 @@ def env_rates(config: dict) -> tuple[float, float, int]:
     """(env steps/s, world steps/s, robots), each from a fresh env reset with the same seed."""
 
     def fresh():
-        env = sandbox.parallel_env(**config, max_time_s=1e9)
+        env = sandbox.parallel_env(**config, max_time_s=3600.0)
         env.reset(seed=0)
         return env
 

@@ -8,6 +8,8 @@ defaults:
   - sonar: us1000                # the four rangers; sonar=noisy for noise and dropouts (conf/sonar)
   - sensor: [sonar]              # what the robots carry (conf/sensor): sensor=[sonar,compass] adds
                                  # a heading compass after observation index 8
+  - current: null                # water that moves (conf/current): current=vortex, or
+                                 # current=[tidal,vortex]; null: the scenario's uniform current
   - scenario: random             # front | side | front_agents | random | multi | solo (conf/scenario)
   - agent: fuzzy                 # fuzzy | basic | apf | random | learned | orca | external
   - reading: paper               # how the paper's conflicting sentences are read (conf/reading):

@@ -7,6 +7,8 @@ defaults:
   - sonar: us1000                # the four rangers (conf/sonar)
   - sensor: [sonar]              # what the robots carry (conf/sensor): sensor=[sonar,compass] adds
                                  # a heading compass after observation index 8
+  - current: null                # water that moves (conf/current): current=vortex, or
+                                 # current=[tidal,vortex]; null: the scenario's uniform current
   - scenario: multi              # the arena to learn in (conf/scenario)
   - train: ppo                   # the learner and its hyperparameters (conf/train)
   - hydra: default               # results folders (conf/hydra/default.yaml)

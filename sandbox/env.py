@@ -17,6 +17,8 @@ from pettingzoo import ParallelEnv
 from sandbox import contract
 from sandbox.config.rules import ConfigError, Rule, show
 from sandbox.params import MAX_TIME_S, EpisodeSettings, episode_settings, robot_from, sonar_from
+from sandbox.physics import currents
+from sandbox.physics.current_config import check_covers, current_from
 from sandbox.physics.world import FORCING, World
 from sandbox.scenarios import builders as scenarios
 from sandbox.scene import Layout, Scene, layout, snapshot
@@ -129,9 +131,11 @@ class SURParallelEnv(ParallelEnv):
     ``obstacle_speed`` (m/s), ``robots``, ``target`` and ``start`` ([x, y] m) override the
     scenario; ``robot`` and ``sonar`` are config names or dicts of overrides (a dict may name
     its base with ``name``); ``sensors``, the ``conf/sensor`` names of what the robots carry
-    (the sonar always; dicts of overrides allowed, see ``sandbox.sensing.sensors.Choice``); the
-    episode keys of ``conf/env/default.yaml``; ``render_mode`` (``"rgb_array"`` or ``"human"``) and
-    ``render_size`` (pixels).
+    (the sonar always; dicts of overrides allowed, see ``sandbox.sensing.sensors.Choice``);
+    ``current``, a water current that varies (a ``conf/current`` name, a dict with ``kind``,
+    or a list of them, which add up; ``sandbox.physics.current_config``; None: the scenario's
+    own uniform current); the episode keys of ``conf/env/default.yaml``; ``render_mode``
+    (``"rgb_array"`` or ``"human"``) and ``render_size`` (pixels).
 
     ## Example
     >>> import sandbox
@@ -161,6 +165,7 @@ class SURParallelEnv(ParallelEnv):
         robot: str | dict | None = None,
         sonar: str | dict | None = None,
         sensors: Choice | None = None,
+        current: Any = None,
         render_mode: str | None = None,
         render_size: tuple[int, int] = (640, 512),
         max_cycles: int | None = None,
@@ -178,6 +183,7 @@ class SURParallelEnv(ParallelEnv):
                 "robot": robot,
                 "sonar": sonar,
                 "sensors": sensors,
+                "current": current,
                 "render_mode": render_mode,
                 "render_size": render_size,
                 "max_cycles": max_cycles,
@@ -227,9 +233,12 @@ class SURParallelEnv(ParallelEnv):
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         self.sonar_params = sonar_from(sonar)
         self._mounts = configure(sensors)  # the sensors besides the sonar
+        self._current = current_from(current)  # None: the scenario's uniform current
         # A trial layout checks the config now and tells how many robots there are.
         self._make_world(np.random.default_rng(0))
         self._check_layout(self.world.spec)
+        if self._current is not None:
+            check_covers(self._current, self.world.spec.bounds)
         # Every observation index's field (sandbox.contract.Field), in order.
         self.observation_fields = observation_fields(self.rig.sensors)
         n = len(self.world.bodies)
@@ -307,6 +316,8 @@ class SURParallelEnv(ParallelEnv):
     def _make_world(self, rng: np.random.Generator) -> None:
         """A new layout drawn from ``rng``: the world, and the rig its robots carry, read once."""
         spec = scenarios.build(self.scenario, rng, self.robot.radius_m)
+        if self._current is not None:
+            spec = dataclasses.replace(spec, current=currents.combine(self._current, spec.bounds))
         seed = int(rng.integers(2**63))
         self.world = World(
             spec,
@@ -488,6 +499,7 @@ class SURParallelEnv(ParallelEnv):
             "heading_rad": psi,
             "target_m": self._target_points[i],
             "clearance_m": float(self.rig.clearance[i]),
+            "current_m_s": (float(self.world.water[i, 0]), float(self.world.water[i, 1])),
             "contacts": self._contact_counts[i],
             "reached": self._reached[i],
             "success": self._reached[i] and self._contact_counts[i] == 0,

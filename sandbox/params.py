@@ -98,6 +98,9 @@ def _steady(force: float, linear: float, quadratic: float) -> float:
 
 
 MOUNT = Rule(ge=-180, le=180, unit="deg")
+PINGS = ("same", "random", "slots")
+"""When the robots' sonars ping within each period: all at once, at a random phase per robot
+and episode, or in time slots of their own that never overlap."""
 MAX_BEAMS = 64
 
 
@@ -116,10 +119,17 @@ class SonarParams:
     noise_std_m: float = ruled(ge=0, le=10, unit="m")
     dropout_prob: float = ruled(ge=0, lt=1)
     period_s: float = ruled(ge=1e-3, le=10, unit="s")  # a ping's echo takes ~1 ms in water
+    crosstalk: bool = ruled(
+        False, kind=bool
+    )  # hear other robots' pings (sandbox.sensing.crosstalk)
+    ping: str = "same"  # when the robots ping: same | random | slots (PINGS)
+    sound_speed_m_s: float = ruled(1500.0, ge=100, le=10000, unit="m/s")
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mount_deg", _beams(self.mount_deg))
         validate(self, "sonar")
+        if self.ping not in PINGS:
+            raise ConfigError(f"sonar.ping={show(self.ping)} must be one of {list(PINGS)}")
         if not self.min_range_m < self.max_range_m:
             raise ConfigError(
                 f"sonar.min_range_m={self.min_range_m:g} must be in "

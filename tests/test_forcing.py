@@ -22,15 +22,21 @@ needs_batch = pytest.mark.skipif(
 
 
 @pytest.mark.parametrize(
-    "overrides, current",
+    "overrides, current, varying",
     [
-        ({}, (0.0, 0.0)),
-        ({}, (0.03, -0.02)),
-        ({"quadratic_damping_ns2_per_m2": 40.0, "quadratic_yaw_damping_nms2": 0.5}, (0.01, 0.02)),
+        ({}, (0.0, 0.0), False),
+        ({}, (0.03, -0.02), False),
+        (
+            {"quadratic_damping_ns2_per_m2": 40.0, "quadratic_yaw_damping_nms2": 0.5},
+            (0.01, 0.02),
+            0,
+        ),
+        ({}, (0.03, -0.02), True),  # water that accelerates and turns, robot by robot
+        ({"quadratic_damping_ns2_per_m2": 40.0, "quadratic_yaw_damping_nms2": 0.5}, (0, 0), True),
     ],
 )
-def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
-    model = hydro.Hydrodynamics(robot_params(**overrides), 0.02, current)
+def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current, varying):
+    model = hydro.Hydrodynamics(robot_params(**overrides), 0.02)
     rng = np.random.default_rng(3)
     n = 200
     states = np.column_stack(
@@ -43,16 +49,21 @@ def test_kernel_gives_the_reference_forcing_to_the_last_bit(overrides, current):
             rng.normal(0, 1.0, n),  # r
         ]
     )
+    water = np.zeros((n, hydro.WATER))
+    water[:, hydro.UX], water[:, hydro.UY] = current
+    if varying:
+        water += rng.normal(0, 0.02, (n, hydro.WATER))
     surge, yaw = rng.uniform(-1, 1, n), rng.uniform(-0.8, 0.8, n)
     out, energy = np.zeros((n, 3)), np.zeros(n)
     columns = np.arange(6)  # these records are already in COL_* order
-    hydro.forcing_all(states, columns, surge, yaw, model.constants, out, energy)
+    elapsed = 0.06 if varying else 0.0  # the water as sampled 3 sub-steps ago
+    hydro.forcing_all(states, columns, surge, yaw, model.constants, water, elapsed, out, energy)
     xmax, nmax = model.constants[hydro.MAX_X], model.constants[hydro.MAX_N]
     assert (abs(surge) > xmax).any() and (abs(yaw) > nmax).any()  # some commands saturate
     for i in range(n):
         _, _, psi, vx, vy, r = states[i]
         jets = min(max(surge[i], -xmax), xmax), min(max(yaw[i], -nmax), nmax)
-        fx, fy, torque, power = model.forcing(vx, vy, psi, r, *jets)
+        fx, fy, torque, power = model.forcing(vx, vy, psi, r, *jets, water[i].tolist(), elapsed)
         assert (out[i, 0], out[i, 1], out[i, 2]) == (fx, fy, torque)
         assert energy[i] == power * model.dt
 

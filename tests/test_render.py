@@ -250,3 +250,23 @@ def test_sandbox_record_is_the_function_on_every_call(tmp_path):
     for name in ("a.gif", "b.gif"):  # the second call once found the submodule of that name
         path = sandbox.record(env, lambda agent, obs: [1.0, 0.0], tmp_path / name, max_steps=3)
         assert path.is_file() and callable(sandbox.record)
+
+
+def test_the_current_is_drawn_as_arrows_that_follow_the_tide_and_still_water_has_none():
+    import sandbox
+
+    def frame(current, steps):
+        env = sandbox.parallel_env(
+            scenario="multi", robots=2, current=current, render_mode="rgb_array"
+        )
+        env.reset(seed=0)
+        for _ in range(steps):
+            env.step({a: [0.0, 0.0] for a in env.agents})
+        return env.render()
+
+    still = frame(None, 1)
+    assert colour_mask(still, render.CURRENT).sum() == 0
+    tide = {"kind": "tidal", "speed_m_s": 0.05, "heading_deg": 0.0, "period_s": 4.0}
+    flood, ebb = frame(tide, 5), frame(tide, 15)  # t = 0.5 s: flowing +x; t = 1.5 s: -x
+    assert colour_mask(flood, render.CURRENT).sum() > 100
+    assert not np.array_equal(colour_mask(flood, render.CURRENT), colour_mask(ebb, render.CURRENT))

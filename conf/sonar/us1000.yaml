@@ -13,3 +13,7 @@ max_incidence_deg: null          # echo lost when the surface is hit more obliqu
 noise_std_m: 0.0                 # Gaussian range noise (1 sigma); e.g. 0.005 for a realistic ranger
 dropout_prob: 0.0                # chance that a reading is lost (reads max_range_m); e.g. 0.02
 period_s: 0.1                    # update interval, sample-and-hold in between (Sec. 2.3)
+crosstalk: false                 # hear other robots' pings as echoes (sandbox/sensing/crosstalk.py)
+ping: same                       # when the robots ping in each period: same (all at once) | random
+                                 # (a phase per robot and episode) | slots (never overlapping)
+sound_speed_m_s: 1500.0          # speed of sound in water (m/s): a ping's travel time

@@ -114,8 +114,8 @@ def agent_label(cfg: DictConfig, overrides: Sequence[str]) -> str:
 def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
     """``sandbox.parallel_env``'s keyword arguments for the condition, all as composed: the
     scenario with the top-level overrides (null keeps the scenario's value), the robot, the
-    sonar, the sensors (``conf/sensor``) and every episode setting (``max_time_s`` null: the
-    scenario's own)."""
+    sonar, the sensors (``conf/sensor``), the current (``conf/current``) and every episode
+    setting (``max_time_s`` null: the scenario's own)."""
     plain = OmegaConf.to_container(cfg, resolve=True)
     return {
         "scenario": plain["scenario"],
@@ -123,6 +123,7 @@ def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
         "robot": plain["robot"],
         "sonar": plain["sonar"],
         "sensors": sensors_of(plain),
+        "current": plain.get("current"),
         **plain["env"],
     }
 

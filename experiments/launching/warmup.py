@@ -31,17 +31,22 @@ OBSERVATIONS = np.array(
 def warm_world() -> None:
     """The world's and the env's kernels: short episodes of the random controller, which has
     none of its own, with 1 robot and 3 (one robot's arrays and a batch's), with the neighbour
-    tracker too."""
+    tracker too, and in water that moves (every field kind, a grid among them)."""
     import agents
     import sandbox
     from experiments.analysis.episode import run_episode
 
     for robots in (1, 3):
-        env = sandbox.parallel_env(
-            scenario="multi", robots=robots, max_time_s=0.3, sensors=["sonar", "neighbours"]
-        )
-        run_episode(env, [agents.make("random") for _ in range(robots)], seed=0)
-        env.close()
+        for current in (None, ["vortex", "tidal", "shear", "eddy_grid"]):
+            env = sandbox.parallel_env(
+                scenario="multi",
+                robots=robots,
+                max_time_s=0.3,
+                sensors=["sonar", "neighbours"],
+                current=current,
+            )
+            run_episode(env, [agents.make("random") for _ in range(robots)], seed=0)
+            env.close()
 
 
 def warm_controllers() -> None:

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sandbox.physics import currents, hydro
 from sandbox.physics.shapes import Circle, Rect
 
 if TYPE_CHECKING:
@@ -40,6 +41,7 @@ BEAM_IDLE: Colour = (150, 182, 198)  # a beam reading max range: no echo
 BEAM_ECHO: Colour = (230, 25, 25)  # a beam with an echo: outline and echo point
 BEAM_ECHO_FILL: Colour = (250, 196, 188)
 TEXT: Colour = (30, 30, 30)
+CURRENT: Colour = (120, 160, 190)  # the water's arrows
 PALETTE: tuple[Colour, ...] = (
     (31, 119, 180),  # blue
     (255, 127, 14),  # orange
@@ -73,6 +75,8 @@ ECHO_DOT_PX = 3
 TARGET_PX = 7  # radius of the target ring
 TARGET_RING_PX = 2
 MIN_RADIUS_PX = 2  # smallest radius drawn (hulls, pillars), for tiny frames
+CURRENT_CELLS = 12  # arrows of the current across the tank's longer side
+CURRENT_HEAD_PX = 3
 ARROW_S = 1.0  # a mover's arrow shows how far it goes in this many seconds
 ARROW_PX = 2
 ARROW_HEAD_PX = 6
@@ -146,6 +150,7 @@ class Renderer:
         self._extend_trails(centres)
         surface = self._surface
         surface.blit(self._base, (0, 0))
+        self._draw_current(world)
         colours = [
             faded(robot_colour(i)) if i in done else robot_colour(i) for i in range(len(centres))
         ]
@@ -195,6 +200,32 @@ class Renderer:
         self._trail_end = centres
 
     # -- moving parts ------------------------------------------------------------------------
+    def _draw_current(self, world: World) -> None:
+        """The water's velocity as arrows on a grid, sampled now (they follow a tide), the
+        fastest as long as a cell; nothing in still water."""
+        xmin, ymin, xmax, ymax = world.spec.bounds
+        cell = max(xmax - xmin, ymax - ymin) / CURRENT_CELLS
+        xs = np.arange(xmin + cell / 2, xmax, cell)
+        ys = np.arange(ymin + cell / 2, ymax, cell)
+        points = np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)
+        water = np.zeros((len(points), hydro.WATER))
+        currents.flow_all(world.current.rows, *world.current.grid, points, world.time_s, water)
+        speed = np.hypot(water[:, 0], water[:, 1])
+        fastest = speed.max(initial=0.0)
+        if fastest < 1e-9:
+            return
+        tips = points + water[:, :2] * (0.8 * cell / fastest)
+        pg, s = self._pg, self._surface
+        for (ax, ay), (bx, by), v in zip(self._px(points), self._px(tips), speed, strict=True):
+            if v < 1e-3 * fastest:
+                continue
+            pg.draw.line(s, CURRENT, (ax, ay), (bx, by))
+            angle = math.atan2(by - ay, bx - ax)
+            for side in (2.6, -2.6):  # the head: two short strokes back from the tip
+                hx = bx + CURRENT_HEAD_PX * math.cos(angle + side)
+                hy = by + CURRENT_HEAD_PX * math.sin(angle + side)
+                pg.draw.line(s, CURRENT, (bx, by), (hx, hy))
+
     def _draw_targets(self, world: World, colours: list[Colour]) -> None:
         targets = self._px(np.array([r.target for r in world.spec.robots]).reshape(-1, 2))
         pg, s, d = self._pg, self._surface, TARGET_PX

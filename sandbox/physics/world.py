@@ -27,7 +27,8 @@ import numpy as np
 import pymunk
 
 from sandbox.params import RobotParams
-from sandbox.physics import bodies
+from sandbox.physics import bodies, currents
+from sandbox.physics.currents import Current
 from sandbox.physics.hydro import (
     COL_PSI,
     COL_R,
@@ -35,6 +36,7 @@ from sandbox.physics.hydro import (
     COL_VY,
     COL_X,
     COL_Y,
+    WATER,
     Hydrodynamics,
     forcing_all,
 )
@@ -62,11 +64,13 @@ class RobotSpec:
 
 @dataclasses.dataclass
 class MoverSpec:
-    """A moving obstacle: a disc of ``radius_m`` following ``script``."""
+    """A moving obstacle: a disc of ``radius_m`` following ``script``, carried by the water
+    besides when it ``drift``s."""
 
     start: tuple[float, float]
     script: Script
     radius_m: float
+    drift: bool = False
 
 
 @dataclasses.dataclass
@@ -78,6 +82,7 @@ class WorldSpec:
     obstacles: Sequence[Obstacle] = ()
     movers: Sequence[MoverSpec] = ()
     current_m_s: tuple[float, float] = (0.0, 0.0)  # uniform water current, world frame
+    current: Current | None = None  # a current that varies (sandbox.physics.currents), if any
 
 
 @dataclasses.dataclass(frozen=True)
@@ -120,7 +125,17 @@ class World:
         self.substeps = substeps
         self.dt = control_period_s / substeps
         self._ticks = 0  # sub-steps taken; time is derived from it so it never drifts
-        self.hydro = Hydrodynamics(robot, self.dt, spec.current_m_s)
+        self.hydro = Hydrodynamics(robot, self.dt)
+        self.current = spec.current or currents.uniform(spec.current_m_s, spec.bounds)
+        self._varying = not self.current.steady_uniform
+        # The water at each robot's centre now, sampled after every control period (once, for
+        # water that moves the same everywhere at all times): what the next period's forcing
+        # starts from, the DVL reads and the infos report.
+        self.water = np.zeros((len(spec.robots), WATER))
+        if not self._varying:
+            rows, grid = self.current.rows, self.current.grid
+            currents.flow_all(rows, *grid, np.zeros((len(spec.robots), 2)), 0.0, self.water)
+        self._drifting = [j for j, m in enumerate(spec.movers) if m.drift]
         self.space = pymunk.Space()
         # A world in metres (defaults as in conf/env/default.yaml): 1 mm of allowed overlap, not
         # pymunk's 10 cm default.
@@ -230,17 +245,35 @@ class World:
         for body, script, r in zip(self.movers, self._scripts, self._mover_radii, strict=True):
             x, y = body.position
             body.velocity = script.velocity(self.time_s, x, y, r, self.spec.bounds, self.period)
+        self._drift_movers()
         run(surge, yaw)
         self._sync()
         if self._interrupted:  # a Ctrl-C that landed in a contact callback (_on_begin)
             self._interrupted = False
             raise KeyboardInterrupt
 
+    def _drift_movers(self) -> None:
+        """Add the water's velocity at their centres to the movers that drift."""
+        if not self._drifting:
+            return
+        points = np.array([tuple(self.movers[j].position) for j in self._drifting])
+        here = np.zeros((len(points), WATER))
+        currents.flow_all(self.current.rows, *self.current.grid, points, self.time_s, here)
+        for j, (ux, uy, *_) in zip(self._drifting, here.tolist(), strict=True):
+            vx, vy = self.movers[j].velocity
+            self.movers[j].velocity = (vx + ux, vy + uy)
+
     def _run_batched(self, surge: np.ndarray, yaw: np.ndarray) -> None:
         """The physics sub-steps, every robot's forcing in one kernel call each."""
-        s, k, energy, dt = self._states, self.hydro.constants, self.energy_j, self.dt
-        for _ in range(self.substeps):
-            forcing_all(s.read(), s.columns, surge, yaw, k, s.forces, energy)
+        s, k, energy, dt, water = (
+            self._states,
+            self.hydro.constants,
+            self.energy_j,
+            self.dt,
+            self.water,
+        )
+        for j in range(self.substeps):
+            forcing_all(s.read(), s.columns, surge, yaw, k, water, j * dt, s.forces, energy)
             s.write_forces()
             self._ticks += 1
             s.step(dt)
@@ -248,11 +281,12 @@ class World:
     def _run_python(self, surge: list[float], yaw: list[float]) -> None:
         """The physics sub-steps, robot by robot (the reference)."""
         forcing, dt, energy = self.hydro.forcing, self.dt, self.energy_j
-        for _ in range(self.substeps):
+        water = self.water.tolist()
+        for j in range(self.substeps):
             for i, body in enumerate(self.bodies):
                 vx, vy = body.velocity
                 fx, fy, torque, power = forcing(
-                    vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i]
+                    vx, vy, body.angle, body.angular_velocity, surge[i], yaw[i], water[i], j * dt
                 )
                 _set_force(body, (fx, fy))
                 _set_torque(body, torque)
@@ -278,6 +312,9 @@ class World:
         m0, m = self._n_static, len(self.movers)
         self.circles[m0 : m0 + m, :2] = movers
         self.circles[m0 + m :, :2] = self.poses[:, :2]
+        if self._varying:
+            rows, grid = self.current.rows, self.current.grid
+            currents.flow_all(rows, *grid, self.poses, self.time_s, self.water)
 
     # -- views ------------------------------------------------------------------------------
     @property

@@ -249,6 +249,7 @@ def _movers(cfg, rng, hull, bounds) -> list[MoverSpec]:
         start = _point(params.pop("start", None), f"movers[{k}].start", bounds, 0.0)
         radius = Rule(gt=0, le=5, unit="m").check(params.pop("radius_m", hull), "radius_m")
         kind = params.pop("motion", None)
+        drift = Rule(bool).check(params.pop("drift", False), f"movers[{k}].drift")
         for key in ("a", "b"):
             if key in params:
                 params[key] = _point(params[key], f"movers[{k}].{key}", bounds, 0.0)
@@ -261,7 +262,7 @@ def _movers(cfg, rng, hull, bounds) -> list[MoverSpec]:
             if key in params:
                 params[key] = rule.check(params[key], f"movers[{k}].{key}")
         params.setdefault("delay_s", rng.uniform(0.0, delay_max) if delay_max else 0.0)
-        movers.append(MoverSpec(start, make_script(kind, speed, **params), radius))
+        movers.append(MoverSpec(start, make_script(kind, speed, **params), radius, drift))
     return movers
 
 

@@ -26,6 +26,7 @@ from sandbox import contract
 from sandbox.config.rules import ConfigError, show
 from sandbox.params import RobotParams, SonarParams
 from sandbox.sensing import raycast
+from sandbox.sensing.crosstalk import phantoms, ping_phases
 
 
 def beam_fields(params: SonarParams) -> tuple[contract.Field, ...]:
@@ -66,6 +67,7 @@ class Sonar:
         self.cos_min = math.cos(math.radians(inc)) if inc is not None else -1.0
         self.readings = np.empty((0, len(self.mounts)))
         self._next_sample_s = 0.0
+        self._phases: np.ndarray | None = None  # each robot's ping time, with cross-talk
 
     @property
     def values(self) -> np.ndarray:
@@ -96,11 +98,25 @@ class Sonar:
     ) -> np.ndarray:
         """Take a new sample if one is due at time ``t_s``; return the held readings."""
         if t_s + 1e-9 >= self._next_sample_s or self.readings.shape[0] != poses.shape[0]:
-            self.readings = self._corrupt(self.true_ranges(poses, circles, segments))
+            ranges = self.true_ranges(poses, circles, segments)
+            if self.params.crosstalk:
+                self._hear_others(poses, ranges)
+            self.readings = self._corrupt(ranges)
             self._next_sample_s += self.params.period_s
             while self._next_sample_s <= t_s + 1e-9:
                 self._next_sample_s += self.params.period_s
         return self.readings
+
+    def _hear_others(self, poses: np.ndarray, ranges: np.ndarray) -> None:
+        """Lower ``ranges`` to the other robots' pings each beam hears (``crosstalk``)."""
+        p = self.params
+        if self._phases is None or len(self._phases) != len(poses):
+            self._phases = ping_phases(p, len(poses), self.rng)
+        half = math.radians(p.aperture_deg) / 2
+        phantoms(
+            poses, self.mounts, half, self.hull_radius, self._phases, p.period_s,
+            p.sound_speed_m_s, p.max_range_m, ranges,
+        )  # fmt: skip
 
     def _corrupt(self, ranges: np.ndarray) -> np.ndarray:
         p = self.params
