@@ -79,6 +79,11 @@ readme: $(STAMP)
 	$(PY) -m experiments.sweep experiment=speeds
 	cp results/latest/verdict.txt $(FIGURES)/speeds_verdict.txt
 	cp results/latest/figures/sweep_obstacle_speed.png $(FIGURES)/
+	$(PY) -m experiments.sweep experiment=eddy
+	cp results/latest/summary.md $(FIGURES)/eddy_summary.md
+	cp results/latest/figures/sweep_peak_speed_m_s.png $(FIGURES)/eddy_peak_speed.png
+	$(PY) -m experiments.sweep experiment=crosstalk
+	cp results/latest/summary.md $(FIGURES)/crosstalk_summary.md
 	$(PY) examples/04_scenario_pictures.py $(FIGURES)
 	$(PY) -m agents.fuzzy --plot $(FIGURES)/fuzzy_surfaces.png
 	$(MAKE) readme-rl

@@ -10,7 +10,7 @@ defaults:
                                  # a heading compass after observation index 8
   - current: null                # water that moves (conf/current): current=vortex, or
                                  # current=[tidal,vortex]; null: the scenario's uniform current
-  - scenario: random             # front | side | front_agents | random | multi | solo (conf/scenario)
+  - scenario: random             # front | side | front_agents | random | multi | solo | eddy (conf/scenario)
   - agent: fuzzy                 # fuzzy | basic | apf | random | learned | orca | external
   - reading: paper               # how the paper's conflicting sentences are read (conf/reading):
                                  # paper | previous | constant | proportional | no_gate | crossing | basic_target

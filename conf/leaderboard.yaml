@@ -35,3 +35,11 @@ tasks:
     overrides: [scenario=multi, robots=8]
     checkpoint: checkpoints/ppo_multi4_neighbours
     sensors: [sonar, neighbours]
+  eddy4:                         # multi with 4 robots across a Lamb-Oseen eddy (scenario=eddy)
+    overrides: [scenario=eddy, robots=4]
+    checkpoint: checkpoints/ppo_multi4_neighbours
+    sensors: [sonar, neighbours]
+  multi4_current:                # multi with 4 robots in a uniform cross current of 0.02 m/s
+    overrides: [scenario=multi, robots=4, current=cross]
+    checkpoint: checkpoints/ppo_multi4_neighbours
+    sensors: [sonar, neighbours]

@@ -233,7 +233,9 @@ class SURParallelEnv(ParallelEnv):
         self._max_surge_n, self._max_yaw_nm = self.robot.max_surge_n, self.robot.max_yaw_nm
         self.sonar_params = sonar_from(sonar)
         self._mounts = configure(sensors)  # the sensors besides the sonar
-        self._current = current_from(current)  # None: the scenario's uniform current
+        # The current given, else the scenario's own that varies (its flow), else None: the
+        # scenario's uniform current.
+        self._current = current_from(current if current is not None else self.scenario.get("flow"))
         # A trial layout checks the config now and tells how many robots there are.
         self._make_world(np.random.default_rng(0))
         self._check_layout(self.world.spec)

@@ -181,3 +181,16 @@ def test_the_cross_track_legend_names_the_central_line(speed_sweep):
     fig = figures.cross_track_figure(figures.episode_runs(episodes), data)
     labels = [t.get_text() for legend in fig.legends for t in legend.get_texts()]
     assert "fuzzy: mean" in labels and "10-90 % of robots" in labels
+
+
+def test_a_sweep_of_one_numeric_override_gets_its_key_as_a_number_and_others_do_not():
+    swept_variant = figures.swept_variant
+    one = pd.DataFrame({"variant": ["current.speed_m_s=0", "current.speed_m_s=0.02"], "n": [1, 2]})
+    key, frame = swept_variant(one)
+    assert key == "current.speed_m_s" and frame[key].tolist() == [0.0, 0.02]
+    assert "variant" not in frame.columns
+    two_keys = pd.DataFrame({"variant": ["a=1", "b=2"]})
+    words = pd.DataFrame({"variant": ["sonar.ping=same", "sonar.ping=slots"]})
+    pair = pd.DataFrame({"variant": ["a=1,b=2", "a=2,b=2"]})
+    single = pd.DataFrame({"variant": ["a=1", "a=1"]})
+    assert all(swept_variant(f) is None for f in (two_keys, words, pair, single))

@@ -56,6 +56,27 @@ SWEPT = {"obstacles": "static obstacles (count)", "obstacle_speed": "obstacle sp
 """Keys that get a sweep figure, with their axis labels."""
 
 
+def swept_variant(summary: pd.DataFrame) -> tuple[str, pd.DataFrame] | None:
+    """When every condition's ``variant`` sets one and the same key to a number, and it takes
+    2+ values (``scenario.flow.peak_speed_m_s=0.02``): that key, and ``summary`` with it as a
+    numeric column in place of the variant; else None."""
+    if "variant" not in summary.columns:
+        return None
+    variants = summary["variant"]
+    pairs = [v.split("=", 1) if isinstance(v, str) and "=" in v else None for v in variants]
+    if not pairs or any(p is None or "," in p[1] for p in pairs):
+        return None
+    keys = {key for key, _ in pairs}
+    try:
+        values = [float(value) for _, value in pairs]
+    except ValueError:
+        return None
+    if len(keys) != 1 or len(set(values)) < 2:
+        return None
+    (key,) = keys
+    return key, summary.drop(columns="variant").assign(**{key: values})
+
+
 def episode_key(job: str, agent: str, seed: int) -> str:
     """The key of an episode's scene and trajectories: ``"<job>/<agent>/<seed>"``."""
     return f"{job}/{agent}/{int(seed)}"
@@ -322,6 +343,10 @@ def make_figures(
     tasks.append(("path_time", path_time_figure, (summary,)))
     tasks.append(("cross_track", cross_track_figure, (runs, data)))
     tasks += [(f"sweep_{key}", sweep_figure, (summary, key)) for key in SWEPT]
+    variant = swept_variant(summary)
+    if variant is not None:
+        key, by_key = variant
+        tasks.append((f"sweep_{_slug(key.rsplit('.', 1)[-1])}", sweep_figure, (by_key, key)))
     written = map_all(lambda task: draw(out / task[0], task[1], task[2]), tasks)
     return [path for paths in written for path in paths]
 

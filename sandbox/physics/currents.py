@@ -73,11 +73,11 @@ class Shear:
 
 @dataclasses.dataclass(frozen=True)
 class Vortex:
-    """A Lamb-Oseen vortex centred at ``center_m``: tangential speed G / (2 pi r) (1 - exp(-r^2
-    / r_c^2)), G set so that its fastest is ``peak_speed_m_s``; counter-clockwise unless
-    ``clockwise``."""
+    """A Lamb-Oseen vortex centred at ``center_m`` (None: the tank's centre): tangential speed
+    G / (2 pi r) (1 - exp(-r^2 / r_c^2)), G set so that its fastest is ``peak_speed_m_s``;
+    counter-clockwise unless ``clockwise``."""
 
-    center_m: tuple[float, float] = ruled(length=2, unit="m")
+    center_m: tuple[float, float] | None = ruled(length=2, unit="m", optional=True)
     core_radius_m: float = ruled(gt=0, le=100, unit="m")
     peak_speed_m_s: float = ruled(ge=0, le=MAX_SPEED_M_S, unit="m/s")
     clockwise: bool = ruled(False, kind=bool)
@@ -92,7 +92,8 @@ class Vortex:
         return sign * 2 * math.pi * self.core_radius_m * self.peak_speed_m_s / LAMB_OSEEN_PEAK
 
     def pack(self, bounds) -> list[float]:
-        x, y = self.center_m
+        xmin, ymin, xmax, ymax = bounds
+        x, y = self.center_m or ((xmin + xmax) / 2, (ymin + ymax) / 2)
         return [VORTEX, x, y, self.core_radius_m, self.circulation_m2_s]
 
 
