@@ -265,7 +265,7 @@ def test_no_current_is_the_scenarios_own_and_the_same_bits_as_before():
         ({"kind": "uniform", "speed_m_s": float("nan"), "heading_deg": 0}, "speed_m_s=nan"),
         ({"kind": "swirl"}, "kind='swirl' is unknown"),
         ({"kind": "grid", "file": "no/such.nc"}, "does not exist"),
-        (["vortex", {"kind": "tidal", "speed_m_s": 0.1}], "needs ['heading_deg', 'period_s']"),
+        (["vortex", {"kind": "tidal", "speed_m_s": 0.1}], "missing key(s) ['heading_deg',"),
         ("nope", "current='nope' is unknown"),
         (3.5, "must be a conf/current name"),
     ],

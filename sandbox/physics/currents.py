@@ -22,7 +22,7 @@ from collections.abc import Sequence
 import numpy as np
 from numba import njit
 
-from sandbox.config.rules import ConfigError, Rule, ruled, show, validate
+from sandbox.config.rules import ConfigError, Rule, build, ruled, show, validate
 
 UNIFORM, SHEAR, VORTEX, TIDAL, GRID = range(5)
 KINDS = {"uniform": UNIFORM, "shear": SHEAR, "vortex": VORTEX, "tidal": TIDAL, "grid": GRID}
@@ -192,21 +192,7 @@ def field_of(entry: dict, where: str) -> Field:
     if kind not in PARAMS:
         allowed = [*PARAMS, "grid"]
         raise ConfigError(f"{where}.kind={show(kind)} is unknown; choose one of {allowed}")
-    cls = PARAMS[kind]
-    names = {f.name for f in dataclasses.fields(cls)}
-    unknown = sorted(map(str, set(values) - names))
-    if unknown:
-        allowed = sorted(names)
-        raise ConfigError(f"{where}: unknown key(s) {unknown} of kind {kind}; allowed: {allowed}")
-    required = {
-        f.name
-        for f in dataclasses.fields(cls)
-        if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
-    }
-    missing = sorted(required - set(values))
-    if missing:
-        raise ConfigError(f"{where}: kind {kind} needs {missing}")
-    return cls(**values)
+    return build(PARAMS[kind], values, f"{where} (kind {kind})")
 
 
 # -- the kernel ----------------------------------------------------------------------------
