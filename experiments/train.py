@@ -37,7 +37,7 @@ from omegaconf import DictConfig, OmegaConf
 from agents import checkpoint as checkpoint_format
 from agents.torch_threads import set_torch_threads
 from experiments.launching import cli, interrupts, job, preflight
-from experiments.learning.curve import CURVE, plot_curve, progress_callback
+from experiments.learning.curve import CURVE, plot_curve, progress_callback, tensorboard_logger
 from experiments.learning.ppo import (
     fit_trainer,
     load_trainer,
@@ -111,6 +111,7 @@ def train(cfg: DictConfig, folder: Path) -> pd.DataFrame:
         (fields,) = venv.get_attr("observation_fields", [0])
         robots = venv.num_envs // n_envs
         model, venv = make_model(cfg, venv, seed)
+        model.set_logger(tensorboard_logger(folder))
         init = {}
         if cfg.init is not None:
             if Path(str(cfg.init)).resolve() == folder.resolve():

@@ -268,3 +268,28 @@ def test_a_multirun_of_trainings_is_checked_before_any_folder(tmp_path):
     done = entry("experiments.train", ["-m", "seed=0,-1", "steps=512"], tmp_path)
     assert done.returncode == 2 and done.stderr.startswith("error: seed=-1 must be a whole number")
     assert not (tmp_path / "train").exists()
+
+
+def test_training_writes_tensorboard_scalars_that_tensorboard_reads_and_no_temp_folder(
+    checkpoint, tmp_path
+):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    events = EventAccumulator(str(checkpoint / "tensorboard"))
+    events.Reload()
+    tags = set(events.Tags()["scalars"])
+    expected = {"rollout/success_rate", "rollout/contacts_mean", "rollout/ep_rew_mean"}
+    assert expected | {"rollout/ep_len_mean", "train/value_loss", "train/loss"} <= tags
+    success = [event.value for event in events.Scalars("rollout/success_rate")]
+    assert success and all(0.0 <= v <= 1.0 for v in success)
+    steps = [event.step for event in events.Scalars("train/value_loss")]
+    assert steps == sorted(steps) and steps[-1] <= 20480  # agent-steps, as the curve counts
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = {**os.environ, "TMPDIR": str(temp), "SUR_RESULTS": str(tmp_path / "r")}
+    done = subprocess.run(
+        [sys.executable, "-m", "experiments.train", "steps=2048", "n_envs=2", "train.n_steps=256"],
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert not list(temp.glob("SB3-*"))  # SB3's logger, left unconfigured, made one every run

@@ -1,5 +1,12 @@
 """A training run's learning curve: the progress lines and curve rows an SB3 callback gathers,
-and their figure."""
+their figure, and the same curves with the learner's losses as TensorBoard scalars.
+
+``tensorboard_logger`` points SB3's logger at ``<run folder>/tensorboard``: SB3 writes its own
+scalars there every rollout (``rollout/ep_rew_mean``, ``rollout/ep_len_mean``, ``train/*``
+losses, ``time/fps``), and the callback adds the robot-episodes' ``rollout/success_rate`` and
+``rollout/contacts_mean``; ``tensorboard --logdir results/train`` shows every run. (Left
+unconfigured, SB3 would leave an empty folder in the system's temp folder at every run.)
+"""
 
 from __future__ import annotations
 
@@ -19,6 +26,17 @@ CURVE = ["agent_steps", "episodes", "return_mean", "success_rate"]
 """Columns of ``curve.csv``."""
 
 
+TENSORBOARD = "tensorboard"
+"""The run folder's sub-folder of TensorBoard event files."""
+
+
+def tensorboard_logger(folder: Path):
+    """SB3's logger writing TensorBoard scalars into ``folder/tensorboard``."""
+    from stable_baselines3.common.logger import configure
+
+    return configure(str(folder / TENSORBOARD), ["tensorboard"])
+
+
 def progress_callback(total: int, every: int, rows: list[dict[str, Any]], save: Callable[[], None]):
     """An SB3 callback: gathers finished robot-episodes, and every ``every`` agent-steps logs a
     progress line, appends a curve row to ``rows`` and calls ``save``."""
@@ -30,16 +48,26 @@ def progress_callback(total: int, every: int, rows: list[dict[str, Any]], save: 
             self.returns: list[float] = []
             self.successes: list[bool] = []
             self.episodes = 0
+            self.rollout: dict[str, list[float]] = {"success_rate": [], "contacts_mean": []}
 
         def _on_step(self) -> bool:
             for info in self.locals["infos"]:
                 if "episode" in info:
                     self.returns.append(float(info["episode"]["r"]))
                     self.successes.append(bool(info["episode"]["success"]))
+                    self.rollout["success_rate"].append(float(info["episode"]["success"]))
+                    self.rollout["contacts_mean"].append(float(info["episode"]["contacts"]))
             if self.num_timesteps >= self.next:
                 self.row()
                 self.next += every
             return True
+
+        def _on_rollout_end(self) -> None:
+            """The rollout's robot-episodes as TensorBoard scalars, with SB3's own."""
+            for name, values in self.rollout.items():
+                if values:
+                    self.logger.record(f"rollout/{name}", float(np.mean(values)))
+                values.clear()
 
         def _on_training_end(self) -> None:
             if self.returns:

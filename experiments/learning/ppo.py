@@ -26,7 +26,9 @@ statistics of observations and returns with their counts. Data, loaded as the ch
 STATS = ("obs_mean", "obs_var", "obs_count", "ret_mean", "ret_var", "ret_count")
 
 
-def make_model(cfg: DictConfig, venv, seed: int | None, recorded: tuple[str, ...] = ("success",)):
+def make_model(
+    cfg: DictConfig, venv, seed: int | None, recorded: tuple[str, ...] = ("success", "contacts")
+):
     """The PPO learner of ``cfg.train`` on ``venv`` (an SB3 VecEnv), with ``VecMonitor``
     (recording the infos' ``recorded`` keys) and ``VecNormalize`` around it: (model, venv)."""
     from stable_baselines3 import PPO
