@@ -22,19 +22,15 @@ from collections.abc import Sequence
 import numpy as np
 from numba import njit
 
-from sandbox.config.rules import ConfigError, Rule, build, ruled, show, validate
+from sandbox.config.rules import ConfigError, build, ruled, show, validate
 
 UNIFORM, SHEAR, VORTEX, TIDAL, GRID = range(5)
-KINDS = {"uniform": UNIFORM, "shear": SHEAR, "vortex": VORTEX, "tidal": TIDAL, "grid": GRID}
 FIELD_SIZE = 8  # a packed field: kind, then up to 7 parameters
 MAX_SPEED_M_S = 1.0  # the env's bound on velocities (ten times the robot's top speed)
 
 LAMB_OSEEN_PEAK = 0.638_172_686_3
 """max over x of (1 - exp(-x^2)) / x, reached at x = 1.120906: a Lamb-Oseen vortex of
 circulation G and core radius r_c turns fastest, at G / (2 pi r_c) times this, at 1.1209 r_c."""
-
-SPEED = Rule(ge=0, le=MAX_SPEED_M_S, unit="m/s")
-HEADING = Rule(ge=-360, le=360, unit="deg")
 
 
 @dataclasses.dataclass(frozen=True)
